@@ -1,0 +1,12 @@
+# One folder of tests per library: tests/<lib>/<unit>_test.cpp.
+foreach(suite common sim mapping rl app)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
+    if(suite STREQUAL "rl" AND NOT ASL_BUILD_RL)
+      continue()
+    endif()
+    if(suite STREQUAL "app" AND NOT ASL_BUILD_APP)
+      continue()
+    endif()
+    add_subdirectory(${suite})
+  endif()
+endforeach()
