@@ -15,6 +15,7 @@ set(ASL_SIM_PHYSICS_SOURCES
 
 # Meshes, the rasterizer, cameras, lidar and ground truth.
 set(ASL_SIM_SENSOR_SOURCES
+  src/mesh_loader.cpp
 )
 
 add_library(sim STATIC ${ASL_SIM_WORLD_SOURCES} ${ASL_SIM_PHYSICS_SOURCES} ${ASL_SIM_SENSOR_SOURCES})

@@ -1,0 +1,4 @@
+# Sensors: meshes, the rasterizer, cameras, lidar, ground truth.
+asl_add_test(sensors_test
+  SOURCES mesh_loader_test.cpp
+  LIBS asl::sim)
