@@ -12,7 +12,7 @@ packages=(
   # neural networks: libtorch with an optimised BLAS (the reference BLAS is 8-10x slower)
   libtorch-dev libopenblas0-openmp
   # GUI
-  qt6-base-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libxkbcommon-dev
+  qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev libgl-dev libxkbcommon-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
 )
