@@ -7,6 +7,7 @@ find_package(assimp REQUIRED)
 # World description and files.
 set(ASL_SIM_WORLD_SOURCES
   src/world_spec.cpp
+  src/world_io.cpp
 )
 
 # Robot model (URDF), physics and the simulator.

@@ -63,8 +63,8 @@ Pose2 ObstaclePoseAt(const Obstacle& obstacle, double time_s) {
   const Motion& motion = *obstacle.motion;
   const bool closed = motion.mode == PathMode::kLoop;
   const double length = PathLength(motion.waypoints_m, closed);
-  if (length <= 0.0) return {motion.waypoints_m.front().x(), motion.waypoints_m.front().y(),
-                             obstacle.pose.theta};
+  if (length <= 0.0)
+    return {motion.waypoints_m.front().x(), motion.waypoints_m.front().y(), obstacle.pose.theta};
   const double period = MotionPeriod(motion);
   // fraction of the cycle in [0, 1), then arc length along the path
   double cycle = std::fmod(time_s / period + motion.phase, 1.0);
@@ -87,12 +87,18 @@ std::filesystem::path ResolveAssetPath(const WorldSpec& spec, const std::string&
 
 const char* ToString(ObstacleKind kind) {
   switch (kind) {
-    case ObstacleKind::kWall: return "wall";
-    case ObstacleKind::kCabinet: return "cabinet";
-    case ObstacleKind::kBin: return "bin";
-    case ObstacleKind::kBox: return "box";
-    case ObstacleKind::kColumn: return "column";
-    case ObstacleKind::kPedestrian: return "pedestrian";
+    case ObstacleKind::kWall:
+      return "wall";
+    case ObstacleKind::kCabinet:
+      return "cabinet";
+    case ObstacleKind::kBin:
+      return "bin";
+    case ObstacleKind::kBox:
+      return "box";
+    case ObstacleKind::kColumn:
+      return "column";
+    case ObstacleKind::kPedestrian:
+      return "pedestrian";
   }
   return "box";
 }
@@ -107,12 +113,18 @@ std::optional<ObstacleKind> ObstacleKindFromString(const std::string& text) {
 
 Color DefaultColor(ObstacleKind kind) {
   switch (kind) {
-    case ObstacleKind::kWall: return {0.85f, 0.85f, 0.82f};
-    case ObstacleKind::kCabinet: return {0.95f, 0.8f, 0.1f};
-    case ObstacleKind::kBin: return {0.1f, 0.3f, 0.9f};
-    case ObstacleKind::kBox: return {0.05f, 0.05f, 0.05f};
-    case ObstacleKind::kColumn: return {0.5f, 0.5f, 0.5f};
-    case ObstacleKind::kPedestrian: return {0.8f, 0.35f, 0.25f};
+    case ObstacleKind::kWall:
+      return {0.85f, 0.85f, 0.82f};
+    case ObstacleKind::kCabinet:
+      return {0.95f, 0.8f, 0.1f};
+    case ObstacleKind::kBin:
+      return {0.1f, 0.3f, 0.9f};
+    case ObstacleKind::kBox:
+      return {0.05f, 0.05f, 0.05f};
+    case ObstacleKind::kColumn:
+      return {0.5f, 0.5f, 0.5f};
+    case ObstacleKind::kPedestrian:
+      return {0.8f, 0.35f, 0.25f};
   }
   return {};
 }

@@ -1,9 +1,9 @@
 #pragma once
 
+#include <compare>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
-#include <compare>
 
 namespace asl::sim {
 

@@ -1,12 +1,12 @@
 #pragma once
 
-#include <Eigen/Core>
-
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "sim/types.h"
 
@@ -95,10 +95,10 @@ struct Bounds {
 
 /// Light for the renderer: Lambert + ambient.
 struct Lighting {
-  double ambient = 0.35;                          ///< [0, 1], added to every surface
-  Eigen::Vector3d direction{-0.4, -0.3, -1.0};    ///< direction the light travels (world frame)
+  double ambient = 0.35;                        ///< [0, 1], added to every surface
+  Eigen::Vector3d direction{-0.4, -0.3, -1.0};  ///< direction the light travels (world frame)
   Color floor_color{0.55f, 0.52f, 0.48f};
-  Color sky_color{0.75f, 0.82f, 0.9f};            ///< background where no surface is hit
+  Color sky_color{0.75f, 0.82f, 0.9f};  ///< background where no surface is hit
   bool operator==(const Lighting&) const = default;
 };
 
