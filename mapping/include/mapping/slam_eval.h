@@ -1,0 +1,78 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mapping/gmapping.h"
+#include "mapping/pose2.h"
+
+/// @file
+/// The whole SLAM evaluation on a recorded log (the engine of `asl slam-eval`): the log's
+/// poses are the reference, odometry is made from the reference increments with seeded noise,
+/// the SLAM runs on scans + noisy odometry, and its trajectory is scored against the reference.
+
+namespace asl::mapping {
+
+/// Odometry noise levels of the evaluation. Per increment (dx, dy, dθ) in the earlier pose's
+/// frame, d = √(dx²+dy²), k = 1 (default) or 2 (strong), 0 (none):
+///   dx' = dx·(1 + 0.02k) + N(0, (0.05k·d)²),  dy' = dy + N(0, (0.02k·d)²),
+///   dθ' = dθ + 0.005k·d + N(0, (k·(0.02|dθ| + 0.01d))²).
+enum class OdometryNoise { kNone, kDefault, kStrong };
+
+/// "none" | "default" | "strong". @throws InputError for anything else.
+OdometryNoise ParseOdometryNoise(const std::string& name);
+
+/// Odometry starting at reference[0] and integrating the noisy increments.
+std::vector<Pose2> MakeNoisyOdometry(const std::vector<Pose2>& reference, OdometryNoise noise,
+                                     uint64_t seed);
+
+/// The filter settings of the evaluation: ROS defaults, but every scan is processed
+/// (linear_update 0, angular_update 0), as in the GMapping runs we compare against.
+GMappingOptions SlamEvalFilterOptions();
+
+struct SlamEvalOptions {
+  std::filesystem::path log_path;  ///< CARMEN log, plain or gzip
+  OdometryNoise noise = OdometryNoise::kDefault;
+  uint64_t seed = 1;                               ///< seeds the odometry noise and the filter
+  int max_scans = 0;                               ///< use only the first N scans (0: all)
+  GMappingOptions slam = SlamEvalFilterOptions();  ///< seed and X_RL are set by the evaluation
+  /// Readings at or beyond this are "no return" (m); below ACES's 50.0 m marker.
+  float no_return_range_m = 49.9f;
+  std::filesystem::path out_dir;         ///< map files go here (empty: none written)
+  std::string map_name = "map";          ///< stem of the map files in out_dir
+  std::filesystem::path noisy_log_path;  ///< write the exact noisy input here (empty: no)
+  std::function<void(int done, int total)> progress;  ///< called after every scan (optional)
+};
+
+struct SlamEvalResult {
+  int scans = 0;            ///< scans given to the filter
+  int processed_scans = 0;  ///< scans that updated it
+  int resamplings = 0;
+  double ate_rmse_m = 0.0;       ///< SLAM trajectory vs reference, after SE(2) alignment
+  double odom_ate_rmse_m = 0.0;  ///< noisy odometry vs reference, after SE(2) alignment
+  double rpe_1m_m = 0.0;         ///< relative pose error RMSE over 1 m of travel
+  double rpe_5m_m = 0.0;         ///< ... over 5 m
+  double odom_rpe_1m_m = 0.0;
+  double odom_rpe_5m_m = 0.0;
+  double log_duration_s = 0.0;   ///< last minus first scan timestamp
+  double processing_s = 0.0;     ///< wall time spent in the filter
+  double ms_per_scan = 0.0;      ///< processing_s / scans, in ms
+  double realtime_factor = 0.0;  ///< log_duration_s / processing_s
+  double peak_rss_mb = 0.0;      ///< peak resident memory of the process (MiB)
+  double peak_map_mb = 0.0;      ///< peak distinct map patch memory of all particles (MiB)
+  std::vector<Pose2> reference;  ///< per scan
+  std::vector<Pose2> odometry;   ///< per scan, noisy
+  std::vector<Pose2> estimate;   ///< per scan, best particle at the end
+  std::vector<std::string> files_written;
+};
+
+/// Runs the evaluation. @throws InputError for a bad log or option.
+SlamEvalResult RunSlamEval(const SlamEvalOptions& options);
+
+/// Peak resident set size of this process (MiB), from /proc/self/status; 0 if unknown.
+double PeakResidentMegabytes();
+
+}  // namespace asl::mapping

@@ -1,0 +1,144 @@
+#include "mapping/scan_matcher.h"
+
+#include <cmath>
+
+namespace asl::mapping {
+
+namespace {
+
+// GMapping's fullness threshold: a cell is occupied above 0.1 hits per visit.
+bool IsOccupied(const GridCell& cell) { return cell.hits * 10 > cell.visits; }
+// ... and "free" below it, unknown cells included (GMapping's unknown value is -1).
+bool IsFreeOrUnknown(const GridCell& cell) {
+  return cell.visits == 0 || cell.hits * 10 < cell.visits;
+}
+
+// The shared inner loop of the score and the likelihood: squared distance (m²) from each beam
+// endpoint to the nearest matching cell mean in the kernel, or a negative value when none.
+template <typename PerBeam>
+void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const PreparedScan& scan,
+                      int kernel_size, PerBeam&& per_beam) {
+  const double c = std::cos(X_WR.theta), s = std::sin(X_WR.theta);
+  const double inv_res = 1.0 / grid.resolution_m();
+  const double mean_scale = grid.resolution_m() / GridCell::kMeanScale;
+  const double res = grid.resolution_m();
+  const size_t n = scan.hit_x.size();
+  for (size_t i = 0; i < n; ++i) {
+    const double hx = X_WR.x + c * scan.hit_x[i] - s * scan.hit_y[i];
+    const double hy = X_WR.y + s * scan.hit_x[i] + c * scan.hit_y[i];
+    const double fx = X_WR.x + c * scan.free_x[i] - s * scan.free_y[i];
+    const double fy = X_WR.y + s * scan.free_x[i] + c * scan.free_y[i];
+    const int ihx = int(std::floor(hx * inv_res)), ihy = int(std::floor(hy * inv_res));
+    const int ofx = int(std::floor(fx * inv_res)) - ihx, ofy = int(std::floor(fy * inv_res)) - ihy;
+    double best = -1.0;
+    for (int xx = -kernel_size; xx <= kernel_size; ++xx) {
+      for (int yy = -kernel_size; yy <= kernel_size; ++yy) {
+        const int cx = ihx + xx, cy = ihy + yy;
+        const GridCell& cell = grid.Cell(cx, cy);
+        if (!IsOccupied(cell) || !IsFreeOrUnknown(grid.Cell(cx + ofx, cy + ofy))) continue;
+        const double mx = (cx + 0.5) * res + cell.mean_x * mean_scale;
+        const double my = (cy + 0.5) * res + cell.mean_y * mean_scale;
+        const double d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
+        if (best < 0.0 || d2 < best) best = d2;
+      }
+    }
+    per_beam(best);
+  }
+}
+
+}  // namespace
+
+PreparedScan PrepareScan(const LaserScan& scan, const Pose2& X_RL, double max_range_m,
+                         const ScanMatcherOptions& options, double resolution_m) {
+  PreparedScan prepared;
+  prepared.X_RL = X_RL;
+  const double free_back_m = resolution_m * std::sqrt(2.0);
+  unsigned skip = 0;
+  for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    // GMapping's skip counter: every (lskip+1)-th beam
+    ++skip;
+    skip = skip > unsigned(options.lskip) ? 0 : skip;
+    const double r = scan.ranges_m[i];
+    if (!std::isfinite(r) || r <= scan.range_min_m || r >= scan.range_max_m || r > max_range_m ||
+        r >= options.max_urange_m || skip != 0) {
+      continue;
+    }
+    const double angle = scan.angle_min_rad + double(i) * scan.angle_increment_rad;
+    const Pose2 hit = Compose(X_RL, {r * std::cos(angle), r * std::sin(angle), 0.0});
+    const double rf = r - free_back_m;
+    const Pose2 free = Compose(X_RL, {rf * std::cos(angle), rf * std::sin(angle), 0.0});
+    prepared.hit_x.push_back(float(hit.x));
+    prepared.hit_y.push_back(float(hit.y));
+    prepared.free_x.push_back(float(free.x));
+    prepared.free_y.push_back(float(free.y));
+    prepared.range_m.push_back(float(r));
+  }
+  return prepared;
+}
+
+double ScanScore(const OccupancyGrid& grid, const Pose2& X_WR, const PreparedScan& scan,
+                 const ScanMatcherOptions& options) {
+  double score = 0.0;
+  const double inv_sigma = 1.0 / options.sigma;
+  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](double d2) {
+    if (d2 >= 0.0) score += std::exp(-d2 * inv_sigma);
+  });
+  return score;
+}
+
+ScanLikelihood ScanScoreAndLikelihood(const OccupancyGrid& grid, const Pose2& X_WR,
+                                      const PreparedScan& scan, const ScanMatcherOptions& options) {
+  ScanLikelihood result;
+  const double inv_sigma = 1.0 / options.sigma;
+  const double inv_lsigma = 1.0 / options.lsigma;
+  const double no_hit = -0.5 * inv_lsigma;
+  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](double d2) {
+    if (d2 >= 0.0) {
+      result.score += std::exp(-d2 * inv_sigma);
+      result.log_likelihood += -d2 * inv_lsigma;
+      ++result.matched_beams;
+    } else {
+      result.log_likelihood += no_hit;
+    }
+  });
+  return result;
+}
+
+MatchResult OptimizePose(const OccupancyGrid& grid, const Pose2& initial, const PreparedScan& scan,
+                         const ScanMatcherOptions& options) {
+  MatchResult result;
+  Pose2 current = initial;
+  double current_score = ScanScore(grid, current, scan, options);
+  result.evaluations = 1;
+  double best_score = -1.0;
+  double ldelta = options.lstep_m, adelta = options.astep_rad;
+  int refinement = 0;
+  // hill climbing over six moves; halve the steps when no move improves
+  do {
+    if (best_score >= current_score) {
+      ++refinement;
+      ldelta *= 0.5;
+      adelta *= 0.5;
+    }
+    best_score = current_score;
+    Pose2 best_local = current;
+    const Pose2 moves[6] = {{ldelta, 0, 0},  {-ldelta, 0, 0}, {0, ldelta, 0},
+                            {0, -ldelta, 0}, {0, 0, adelta},  {0, 0, -adelta}};
+    for (const Pose2& move : moves) {
+      const Pose2 candidate{current.x + move.x, current.y + move.y,
+                            NormalizeAngle(current.theta + move.theta)};
+      const double score = ScanScore(grid, candidate, scan, options);
+      ++result.evaluations;
+      if (score > current_score) {
+        current_score = score;
+        best_local = candidate;
+      }
+    }
+    current = best_local;
+  } while (current_score > best_score || refinement < options.iterations);
+  result.X_WR = current;
+  result.score = current_score;
+  return result;
+}
+
+}  // namespace asl::mapping
