@@ -1,0 +1,168 @@
+#include "rl/exploration_env.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/assert.h"
+#include "common/error.h"
+
+namespace asl::rl {
+namespace {
+
+std::vector<sim::VelocityCommand> DefaultDiscreteActions() {
+  std::vector<sim::VelocityCommand> actions;
+  for (double v : {0.1, 0.3, 0.5}) {
+    for (double omega : {-M_PI / 3.0, -M_PI / 6.0, 0.0, M_PI / 6.0, M_PI / 3.0}) {
+      actions.push_back({v, omega});
+    }
+  }
+  return actions;
+}
+
+ExplorationEnvOptions Validated(ExplorationEnvOptions options) {
+  const auto fail = [](const std::string& message) {
+    throw InputError("exploration env options: " + message);
+  };
+  if (options.max_steps < 1) fail("max_steps must be >= 1 (the paper's MAX_T is 500)");
+  if (!(options.v_half_range_mps >= 0.0) || !(options.omega_scale_radps >= 0.0) ||
+      !std::isfinite(options.v_center_mps)) {
+    fail("v_center_mps must be finite, v_half_range_mps and omega_scale_radps >= 0");
+  }
+  if (options.discrete_actions.empty()) options.discrete_actions = DefaultDiscreteActions();
+  for (const sim::VelocityCommand& command : options.discrete_actions) {
+    if (!std::isfinite(command.v_mps) || !std::isfinite(command.omega_radps)) {
+      fail("discrete_actions must be finite");
+    }
+  }
+  // α is the control period, so that Σ α·v is the distance driven
+  options.reward.alpha = options.simulator.control_period_s;
+  return options;
+}
+
+}  // namespace
+
+ExplorationEnv::ExplorationEnv(const sim::WorldSpec& world, const sim::RobotModel& robot,
+                               const ExplorationEnvOptions& options)
+    : options_(Validated(options)), spin_detector_(options_.reward.spin) {
+  simulator_ = std::make_unique<sim::Simulator>(world, robot, options_.simulator);
+  scene_ = std::make_unique<sim::RenderScene>(world);
+  camera_ = std::make_unique<sim::KinectCamera>(robot, options_.camera);
+}
+
+ExplorationEnv::~ExplorationEnv() = default;
+
+ObservationSpec ExplorationEnv::observation_spec() const {
+  return {.channels = options_.use_depth ? 4 : 3,
+          .height = options_.camera.height,
+          .width = options_.camera.width,
+          .state_size = options_.include_state ? 2 : 0};
+}
+
+int ExplorationEnv::num_discrete_actions() const {
+  return static_cast<int>(options_.discrete_actions.size());
+}
+
+sim::VelocityCommand ExplorationEnv::CommandFor(const Action& action) const {
+  if (action.discrete >= 0) {
+    ASL_DEMAND(action.discrete < num_discrete_actions());
+    return options_.discrete_actions[static_cast<size_t>(action.discrete)];
+  }
+  const auto clip = [](float a) {
+    return std::isfinite(a) ? std::clamp(static_cast<double>(a), -1.0, 1.0) : 0.0;
+  };
+  return {options_.v_center_mps + options_.v_half_range_mps * clip(action.continuous[0]),
+          options_.omega_scale_radps * clip(action.continuous[1])};
+}
+
+void ExplorationEnv::Reset(uint64_t seed, Observation& obs) {
+  simulator_->Reset(seed);
+  camera_->Reseed(seed ^ 0x9e3779b97f4a7c15ULL);
+  spin_detector_.Reset();
+  const sim::Pose2 pose = simulator_->robot_pose();
+  spin_detector_.Update(0.0, pose.x, pose.y, pose.theta);
+  steps_in_episode_ = 0;
+  ++counters_.episodes;
+  Observe({0.0, 0.0}, obs);
+}
+
+StepResult ExplorationEnv::Step(const Action& action, Observation& obs) {
+  const sim::VelocityCommand command = CommandFor(action);
+  const sim::StepResult physics = simulator_->Step(command);
+  ++steps_in_episode_;
+  ++counters_.steps;
+
+  StepResult result;
+  result.info.v_mps = command.v_mps;
+  result.info.omega_radps = command.omega_radps;
+  if (physics.failure) {
+    // a numerical blow-up is not the policy's fault: no reward, cut the episode, count it
+    ++counters_.numerical_failures;
+    result.truncated = true;
+    Observe(command, obs);
+    return result;
+  }
+  const sim::Pose2 pose = simulator_->robot_pose();
+  const bool spinning = spin_detector_.Update(simulator_->time_s(), pose.x, pose.y, pose.theta);
+  const StepReward reward = ComputeReward(options_.reward, command.v_mps, command.omega_radps,
+                                          physics.collision, spinning);
+  result.reward = reward.reward;
+  result.collision = physics.collision;
+  result.terminated = physics.collision;
+  result.info.simple_rotation = reward.kind == RewardCase::kSpin;
+  result.truncated = !result.terminated && steps_in_episode_ >= options_.max_steps;
+  counters_.collisions += physics.collision ? 1 : 0;
+  counters_.spins += result.info.simple_rotation ? 1 : 0;
+  Observe(command, obs);
+  return result;
+}
+
+void ExplorationEnv::Observe(const sim::VelocityCommand& last_command, Observation& obs) {
+  scene_->SetObstaclePoses(simulator_->obstacle_poses());
+  const sim::RgbdImage& image = camera_->Capture(*scene_, simulator_->robot_pose_3d());
+  last_image_ = &image;
+
+  // interleaved 8-bit RGB -> channel-major floats in [0, 1]
+  const size_t pixels = static_cast<size_t>(image.width) * image.height;
+  ASL_ASSERT(obs.image.size() == pixels * (options_.use_depth ? 4 : 3));
+  constexpr float kScale = 1.0f / 255.0f;
+  float* red = obs.image.data();
+  float* green = red + pixels;
+  float* blue = green + pixels;
+  const uint8_t* rgb = image.rgb.data();
+  for (size_t i = 0; i < pixels; ++i) {
+    red[i] = rgb[3 * i] * kScale;
+    green[i] = rgb[3 * i + 1] * kScale;
+    blue[i] = rgb[3 * i + 2] * kScale;
+  }
+  if (options_.use_depth) {
+    float* depth = blue + pixels;
+    const float inverse_range = 1.0f / static_cast<float>(options_.camera.max_depth_m);
+    for (size_t i = 0; i < pixels; ++i) {
+      const float d = image.depth_m[i];
+      depth[i] = std::isfinite(d) ? std::clamp(d * inverse_range, 0.0f, 1.0f) : 0.0f;
+    }
+  }
+  if (options_.include_state) {
+    const double v_range = std::max(options_.v_half_range_mps, 1e-9);
+    const double omega_range = std::max(options_.omega_scale_radps, 1e-9);
+    obs.state[0] = static_cast<float>(
+        std::clamp((last_command.v_mps - options_.v_center_mps) / v_range, -1.0, 1.0));
+    obs.state[1] =
+        static_cast<float>(std::clamp(last_command.omega_radps / omega_range, -1.0, 1.0));
+  }
+}
+
+EnvFactory MakeExplorationEnvFactory(const sim::WorldSpec& world, const sim::RobotModel& robot,
+                                     const ExplorationEnvOptions& options) {
+  // the factory owns its copies, so the caller's world and robot may go away
+  auto shared_world = std::make_shared<const sim::WorldSpec>(world);
+  auto shared_robot = std::make_shared<const sim::RobotModel>(robot);
+  return [shared_world, shared_robot, options](int env_index) -> std::unique_ptr<Env> {
+    ExplorationEnvOptions env_options = options;
+    env_options.simulator.seed = options.simulator.seed + static_cast<uint64_t>(env_index);
+    env_options.camera.seed = options.camera.seed + static_cast<uint64_t>(env_index);
+    return std::make_unique<ExplorationEnv>(*shared_world, *shared_robot, env_options);
+  };
+}
+
+}  // namespace asl::rl

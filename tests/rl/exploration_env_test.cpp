@@ -1,0 +1,160 @@
+#include "rl/exploration_env.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sim/robot_model.h"
+#include "sim/world_spec.h"
+
+namespace asl::rl {
+namespace {
+
+// A 10 x 10 m room (walls at ±5 m, 0.1 m thick) with the robot at `start`.
+sim::WorldSpec EmptyRoom(const sim::Pose2& start) {
+  sim::WorldSpec world;
+  world.name = "empty room";
+  world.bounds = {.min_m = {-6, -6}, .max_m = {6, 6}};
+  const Eigen::Vector2d corners[] = {{-5, -5}, {5, -5}, {5, 5}, {-5, 5}};
+  for (int i = 0; i < 4; ++i) {
+    world.walls.push_back({.start_m = corners[i], .end_m = corners[(i + 1) % 4], .height_m = 2.0});
+  }
+  world.robot_start.pose = start;
+  return world;
+}
+
+class ExplorationEnvTest : public ::testing::Test {
+ protected:
+  const sim::RobotModel robot_ = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
+};
+
+TEST_F(ExplorationEnvTest, ObservationsHaveTheSpecsShapeAndRange) {
+  ExplorationEnvOptions options;
+  options.use_depth = true;
+  options.include_state = true;
+  ExplorationEnv env(EmptyRoom({0, 0, 0}), robot_, options);
+  const ObservationSpec spec = env.observation_spec();
+  EXPECT_EQ(spec.channels, 4);
+  EXPECT_EQ(spec.height, 60);
+  EXPECT_EQ(spec.width, 80);
+  EXPECT_EQ(spec.state_size, 2);
+  Observation obs;
+  obs.Resize(spec);
+  env.Reset(1, obs);
+  for (float value : obs.image) {
+    ASSERT_GE(value, 0.0f);
+    ASSERT_LE(value, 1.0f);
+  }
+  // the wall 5 m ahead is beyond the Kinect's 4 m: the centre pixel's depth reads invalid (0);
+  // the floor a metre ahead at the bottom of the image is valid and nearer than 4 m
+  const size_t pixels = 60 * 80;
+  const float* depth = obs.image.data() + 3 * pixels;
+  EXPECT_EQ(depth[30 * 80 + 40], 0.0f);
+  EXPECT_GT(depth[59 * 80 + 40], 0.1f);
+  EXPECT_LT(depth[59 * 80 + 40], 1.0f);
+  Action forward;
+  forward.continuous = {1.0f, 0.0f};
+  env.Step(forward, obs);
+  EXPECT_FLOAT_EQ(obs.state[0], 1.0f);  // last v = 0.5 m/s is the top of the range
+  EXPECT_FLOAT_EQ(obs.state[1], 0.0f);
+}
+
+TEST_F(ExplorationEnvTest, ActionsMapOntoThePapersRanges) {
+  ExplorationEnv env(EmptyRoom({0, 0, 0}), robot_, {});
+  Action action;
+  action.continuous = {0.0f, 0.0f};
+  EXPECT_NEAR(env.CommandFor(action).v_mps, 0.3, 1e-12);
+  action.continuous = {5.0f, -5.0f};  // stored unclipped, applied clipped
+  EXPECT_NEAR(env.CommandFor(action).v_mps, 0.5, 1e-12);
+  EXPECT_NEAR(env.CommandFor(action).omega_radps, -M_PI / 3.0, 1e-12);
+  action.continuous = {-1.0f, 0.5f};
+  EXPECT_NEAR(env.CommandFor(action).v_mps, 0.1, 1e-12);
+  EXPECT_NEAR(env.CommandFor(action).omega_radps, M_PI / 6.0, 1e-7);
+  EXPECT_EQ(env.num_discrete_actions(), 15);
+  Action discrete;
+  discrete.discrete = 14;
+  EXPECT_NEAR(env.CommandFor(discrete).v_mps, 0.5, 1e-12);
+  EXPECT_NEAR(env.CommandFor(discrete).omega_radps, M_PI / 3.0, 1e-12);
+}
+
+TEST_F(ExplorationEnvTest, DrivingIntoAWallEndsTheEpisodeWithTheCollisionReward) {
+  // the bumper (radius 0.178 m) 1 m from the wall's face (x = 4.95): 10 steps of 0.1 m at
+  // 0.5 m/s, plus about one for the acceleration limit (1 m/s²)
+  ExplorationEnv env(EmptyRoom({4.95 - 0.178 - 1.0, 0, 0}), robot_, {});
+  Observation obs;
+  obs.Resize(env.observation_spec());
+  env.Reset(3, obs);
+  Action forward;
+  forward.continuous = {1.0f, 0.0f};
+  double total = 0.0;
+  StepResult result;
+  int steps = 0;
+  while (steps < 50) {
+    result = env.Step(forward, obs);
+    total += result.reward;
+    ++steps;
+    if (result.terminated || result.truncated) break;
+  }
+  EXPECT_TRUE(result.terminated);
+  EXPECT_TRUE(result.collision);
+  EXPECT_FALSE(result.truncated);
+  EXPECT_DOUBLE_EQ(result.reward, -10.0);
+  EXPECT_GE(steps, 10);
+  EXPECT_LE(steps, 12);
+  // the steps before paid α·v = 0.2 · 0.5 each (the acceleration limit slows the first one)
+  EXPECT_NEAR(total + 10.0, 0.1 * (steps - 1), 0.02);
+}
+
+TEST_F(ExplorationEnvTest, CirclingIsPenalisedAndTheTimeLimitTruncates) {
+  ExplorationEnv env(EmptyRoom({0, 0, 0}), robot_, {});
+  Observation obs;
+  obs.Resize(env.observation_spec());
+  env.Reset(5, obs);
+  Action circle;
+  circle.continuous = {-1.0f, 1.0f};  // v = 0.1 m/s, ω = π/3 rad/s: a 0.1 m circle
+  int spins = 0, steps = 0;
+  StepResult result;
+  do {
+    result = env.Step(circle, obs);
+    spins += result.info.simple_rotation ? 1 : 0;
+    ++steps;
+  } while (!result.terminated && !result.truncated);
+  EXPECT_EQ(steps, 500);
+  EXPECT_TRUE(result.truncated);
+  EXPECT_FALSE(result.collision);
+  // a full turn every 6 s = 30 steps: about 16 firings in 100 s
+  EXPECT_GE(spins, 14);
+  EXPECT_LE(spins, 17);
+}
+
+TEST_F(ExplorationEnvTest, TheSameSeedGivesTheSameEpisode) {
+  sim::WorldSpec world = EmptyRoom({0, 0, 0});
+  world.robot_start.pose.reset();
+  world.robot_start.region_min_m = {-4, -4};
+  world.robot_start.region_max_m = {4, 4};
+  ExplorationEnv a(world, robot_, {});
+  ExplorationEnv b(world, robot_, {});
+  Observation obs_a, obs_b;
+  obs_a.Resize(a.observation_spec());
+  obs_b.Resize(b.observation_spec());
+  a.Reset(42, obs_a);
+  b.Reset(42, obs_b);
+  EXPECT_EQ(obs_a.image, obs_b.image);
+  Action action;
+  for (int i = 0; i < 20; ++i) {
+    action.continuous = {std::sin(0.3f * i), std::cos(0.7f * i)};
+    const StepResult ra = a.Step(action, obs_a);
+    const StepResult rb = b.Step(action, obs_b);
+    ASSERT_EQ(ra.reward, rb.reward);
+    ASSERT_EQ(obs_a.image, obs_b.image);
+    if (ra.terminated) break;
+  }
+  Observation obs_c;
+  obs_c.Resize(a.observation_spec());
+  b.Reset(43, obs_c);
+  a.Reset(42, obs_a);
+  EXPECT_NE(obs_a.image, obs_c.image);  // another seed spawns elsewhere
+}
+
+}  // namespace
+}  // namespace asl::rl
