@@ -17,6 +17,14 @@ set(ASL_SIM_PHYSICS_SOURCES
 # Meshes, the rasterizer, cameras, lidar and ground truth.
 set(ASL_SIM_SENSOR_SOURCES
   src/mesh_loader.cpp
+  src/link_pose.cpp
+  src/render_scene.cpp
+  src/rasterizer.cpp
+  src/camera.cpp
+  src/planar_section.cpp
+  src/lidar.cpp
+  src/ground_truth.cpp
+  src/image_io.cpp
 )
 
 add_library(sim STATIC ${ASL_SIM_WORLD_SOURCES} ${ASL_SIM_PHYSICS_SOURCES} ${ASL_SIM_SENSOR_SOURCES})

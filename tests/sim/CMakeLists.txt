@@ -4,6 +4,12 @@ asl_add_test(world_test
   LIBS asl::sim)
 
 # Sensors: meshes, the rasterizer, cameras, lidar, ground truth.
+# The tests compare against Bullet rays (tests/sim/bullet_reference.h), so they link Bullet.
+find_package(Bullet REQUIRED)
 asl_add_test(sensors_test
-  SOURCES mesh_loader_test.cpp
-  LIBS asl::sim)
+  SOURCES mesh_loader_test.cpp camera_test.cpp lidar_test.cpp ground_truth_test.cpp
+          image_io_test.cpp
+  LIBS asl::sim ${BULLET_LIBRARIES})
+target_include_directories(sensors_test PRIVATE "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}")
+# Designated initialisers leave defaulted members out on purpose.
+target_compile_options(sensors_test PRIVATE -Wno-missing-field-initializers)
