@@ -12,6 +12,9 @@ set(ASL_SIM_WORLD_SOURCES
 
 # Robot model (URDF), physics and the simulator.
 set(ASL_SIM_PHYSICS_SOURCES
+  src/robot_model.cpp
+  src/bullet_builder.cpp
+  src/simulator.cpp
 )
 
 # Meshes, the rasterizer, cameras, lidar and ground truth.

@@ -13,3 +13,8 @@ asl_add_test(sensors_test
 target_include_directories(sensors_test PRIVATE "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}")
 # Designated initialisers leave defaulted members out on purpose.
 target_compile_options(sensors_test PRIVATE -Wno-missing-field-initializers)
+
+# Physics: the Turtlebot2 URDF, the Bullet builder, the simulator.
+asl_add_test(sim_test
+  SOURCES robot_model_test.cpp simulator_test.cpp
+  LIBS asl::sim Threads::Threads)
