@@ -1,12 +1,12 @@
 #include "app/cli/cli.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace asl::cli {
 
@@ -168,9 +168,7 @@ bool RegisterCommand(Command command) {
 
 const std::vector<Command>& Commands() { return Registry(); }
 
-void PrintJson(const nlohmann::json& object) {
-  std::cout << object.dump() << std::endl;
-}
+void PrintJson(const nlohmann::json& object) { std::cout << object.dump() << std::endl; }
 
 ProgressBar::ProgressBar(std::string label, double total)
     : label_(std::move(label)),

@@ -15,8 +15,9 @@ void PrintHelp() {
   for (const asl::cli::Command& command : asl::cli::Commands()) {
     std::printf("  %-14s %s\n", command.name.c_str(), command.summary.c_str());
   }
-  std::printf("\nEvery command takes --json and then prints one JSON object on stdout.\n"
-              "asl <command> --help shows its flags.\n");
+  std::printf(
+      "\nEvery command takes --json and then prints one JSON object on stdout.\n"
+      "asl <command> --help shows its flags.\n");
 }
 
 }  // namespace

@@ -1,0 +1,184 @@
+// asl eval: evaluate a trained policy in a world, the paper's Table 2 way.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+#include "app/cli/cli.h"
+#include "app/cli/exploration_flags.h"
+#include "common/atomic_file.h"
+#include "rl/exploration_env.h"
+#include "rl/exploration_run.h"
+#include "rl/policy.h"
+#include "sim/robot_model.h"
+#include "sim/world_io.h"
+
+namespace asl::cli {
+namespace {
+
+struct EpisodeResult {
+  double episode_return = 0.0;
+  int length = 0;
+  bool collision = false;
+  double mean_speed_mps = 0.0;
+  double mean_abs_omega_radps = 0.0;
+};
+
+int RunEval(Arguments& arguments) {
+  const bool json_output = arguments.Switch("--json");
+  const std::filesystem::path policy_path =
+      arguments.String("--policy", "a checkpoint, e.g. runs/simple-rppo/checkpoint.ckpt");
+  const std::string world_path = arguments.String("--world", "the world file to evaluate in");
+  const long long episodes = arguments.Integer("--episodes", 20);
+  if (episodes < 1 || episodes > 100000) {
+    throw InputError("asl eval: --episodes must be in [1, 100000]");
+  }
+  const bool stochastic = arguments.Switch("--stochastic");
+  const uint64_t seed = static_cast<uint64_t>(arguments.Integer("--seed", 1000));
+  const std::optional<std::string> csv_path = arguments.Optional("--csv");
+
+  std::unique_ptr<rl::Policy> policy = rl::Policy::Load(policy_path);
+  // the env as the policy was trained: its run.json when beside the checkpoint, else what the
+  // checkpoint's observation layout implies
+  rl::ExplorationEnvOptions env_options;
+  const std::filesystem::path run_dir = policy_path.parent_path();
+  if (std::filesystem::exists(run_dir / rl::ExplorationRun::kFileName)) {
+    env_options = rl::LoadExplorationRun(run_dir).env;
+  } else {
+    const rl::ObservationSpec spec = policy->env_spec();
+    env_options.use_depth = spec.channels == 4;
+    env_options.include_state = spec.state_size > 0;
+    env_options.camera.width = spec.width;
+    env_options.camera.height = spec.height;
+  }
+  ReadEnvFlags(arguments, env_options);
+  arguments.Finish();
+  env_options.simulator.seed = seed;
+  env_options.camera.seed = seed;
+
+  const sim::WorldSpec world = sim::LoadWorld(world_path);
+  const sim::RobotModel robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
+  rl::ExplorationEnv env(world, robot, env_options);
+  if (!(env.observation_spec() == policy->env_spec())) {
+    throw InputError("asl eval: " + policy_path.string() +
+                     " expects other observations than this environment gives (check --depth, "
+                     "--state and --camera against how it was trained)");
+  }
+
+  std::mt19937_64 episode_seeds(seed);
+  std::mt19937_64 action_rng(seed ^ 0x5deece66dULL);
+  rl::Observation obs;
+  obs.Resize(env.observation_spec());
+  std::vector<EpisodeResult> results;
+  ProgressBar bar("eval", static_cast<double>(episodes));
+  for (long long e = 0; e < episodes; ++e) {
+    env.Reset(episode_seeds(), obs);
+    policy->Reset();
+    EpisodeResult result;
+    double speed_sum = 0.0, omega_sum = 0.0;
+    for (;;) {
+      const rl::Action action = policy->Act(obs, stochastic ? &action_rng : nullptr);
+      const rl::StepResult step = env.Step(action, obs);
+      result.episode_return += step.reward;
+      ++result.length;
+      speed_sum += step.info.v_mps;
+      omega_sum += std::abs(step.info.omega_radps);
+      if (step.terminated || step.truncated) {
+        result.collision = step.collision;
+        break;
+      }
+    }
+    result.mean_speed_mps = speed_sum / result.length;
+    result.mean_abs_omega_radps = omega_sum / result.length;
+    results.push_back(result);
+    bar.Update(static_cast<double>(e + 1));
+  }
+  bar.Finish();
+
+  // Table 2: the returns of the episodes without a collision, and their average
+  std::vector<double> noncollision;
+  int collisions = 0;
+  for (const EpisodeResult& r : results) {
+    if (r.collision) {
+      ++collisions;
+    } else {
+      noncollision.push_back(r.episode_return);
+    }
+  }
+  const double mean_noncollision =
+      noncollision.empty() ? std::nan("")
+                           : std::accumulate(noncollision.begin(), noncollision.end(), 0.0) /
+                                 static_cast<double>(noncollision.size());
+  double mean_return = 0.0, mean_speed = 0.0;
+  for (const EpisodeResult& r : results) {
+    mean_return += r.episode_return / static_cast<double>(results.size());
+    mean_speed += r.mean_speed_mps / static_cast<double>(results.size());
+  }
+  // the paper reports five random non-collision episodes: pick them with the seed
+  std::vector<double> five = noncollision;
+  std::shuffle(five.begin(), five.end(), episode_seeds);
+  if (five.size() > 5) five.resize(5);
+
+  if (csv_path) {
+    std::ostringstream csv;
+    csv << "episode,return,length,collision,mean_speed_mps,mean_abs_omega_radps\n";
+    for (size_t i = 0; i < results.size(); ++i) {
+      csv << i << ',' << results[i].episode_return << ',' << results[i].length << ','
+          << (results[i].collision ? 1 : 0) << ',' << results[i].mean_speed_mps << ','
+          << results[i].mean_abs_omega_radps << '\n';
+    }
+    WriteFileAtomically(*csv_path, csv.str());
+  }
+
+  const auto number_or_null = [](double value) {
+    return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+  };
+  nlohmann::json per_episode = nlohmann::json::array();
+  for (const EpisodeResult& r : results) {
+    per_episode.push_back({{"return", r.episode_return},
+                           {"length", r.length},
+                           {"collision", r.collision},
+                           {"mean_speed_mps", r.mean_speed_mps}});
+  }
+  const double collision_rate =
+      static_cast<double>(collisions) / static_cast<double>(results.size());
+  if (json_output) {
+    PrintJson({{"policy", policy_path.string()},
+               {"world", world_path},
+               {"stochastic", stochastic},
+               {"episodes", per_episode},
+               {"episode_count", results.size()},
+               {"collision_rate", collision_rate},
+               {"mean_return", mean_return},
+               {"mean_noncollision_return", number_or_null(mean_noncollision)},
+               {"noncollision_returns", noncollision},
+               {"five_noncollision_returns", five},
+               {"mean_speed_mps", mean_speed}});
+  } else {
+    std::printf(
+        "%lld episodes in %s (%s actions): collision rate %.0f%%, mean return %.2f, "
+        "mean non-collision return %.2f, mean speed %.2f m/s\n",
+        episodes, world_path.c_str(), stochastic ? "sampled" : "mean", 100.0 * collision_rate,
+        mean_return, mean_noncollision, mean_speed);
+  }
+  return 0;
+}
+
+const bool registered = RegisterCommand({
+    .name = "eval",
+    .summary = "evaluate a policy: returns, collisions, speed (the paper's Table 2)",
+    .usage = std::string("  --policy CKPT            the checkpoint to evaluate\n"
+                         "  --world W                the world file\n"
+                         "  --episodes E             episodes (default 20)\n"
+                         "  --stochastic             sample actions (default: mean actions)\n"
+                         "  --seed S                 seed of the episodes (default 1000)\n"
+                         "  --csv FILE               also write one row per episode\n") +
+             kEnvFlagsUsage + "  --json                   print the result as JSON\n",
+    .run = RunEval,
+});
+
+}  // namespace
+}  // namespace asl::cli

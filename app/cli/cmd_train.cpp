@@ -1,0 +1,241 @@
+// asl train / asl finetune: train the exploration policy (PPO / RPPO) in a world, from scratch
+// or from another run's checkpoint (transfer learning).
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/cli/cli.h"
+#include "app/cli/exploration_flags.h"
+#include "common/atomic_file.h"
+#include "common/json_reader.h"
+#include "rl/checkpoint.h"
+#include "rl/exploration_run.h"
+#include "rl/trainer.h"
+#include "sim/robot_model.h"
+#include "sim/world_io.h"
+
+namespace asl::cli {
+namespace {
+
+// Set by SIGINT/SIGTERM; the training thread's callbacks turn it into a clean stop.
+std::atomic<bool> g_stop_requested{false};
+
+void OnStopSignal(int) { g_stop_requested.store(true); }
+
+const char* const kTrainUsage =
+    "  --world W                world file (e.g. assets/worlds/simple.json)\n"
+    "  --steps N                environment steps to train for (summed over envs)\n"
+    "  --out RUN                run folder: checkpoint.ckpt, episodes.csv, updates.csv, run.json\n"
+    "  --resume                 continue the run in RUN from its last checkpoint\n"
+    "  --seed S                 seed of the run (default 1)\n"
+    "  --envs N                 environments stepped together (default 8)\n"
+    "  --checkpoint-every N     updates between checkpoints (default 10)\n"
+    "  --config FILE            trainer options as JSON (see rl/options.h), strict\n";
+
+const char* const kFinetuneExtraUsage =
+    "  --from CKPT              source checkpoint (e.g. runs/simple/checkpoint.ckpt)\n"
+    "  --freeze-trunk M         keep the conv trunk fixed for the first M updates (default 0)\n";
+
+bool SameJson(const nlohmann::json& a, const nlohmann::json& b) { return a == b; }
+
+int RunTraining(Arguments& arguments, bool finetune) {
+  const bool json_output = arguments.Switch("--json");
+  const std::filesystem::path out =
+      arguments.String("--out", "the run folder to write, e.g. runs/simple-rppo");
+  const bool resume = arguments.Switch("--resume");
+  const bool have_run = resume && std::filesystem::exists(out / rl::ExplorationRun::kFileName);
+
+  rl::ExplorationRun run;
+  if (have_run) run = rl::LoadExplorationRun(out);
+  const rl::ExplorationRun stored = run;
+
+  // world
+  if (const auto world = arguments.Optional("--world")) {
+    if (have_run && *world != run.world_path) {
+      throw InputError("asl " + arguments.command() + ": " + out.string() + " was trained on " +
+                       run.world_path + "; drop --world to resume it, or start a new --out");
+    }
+    run.world_path = *world;
+  } else if (!have_run) {
+    arguments.String("--world", "the world file, e.g. assets/worlds/simple.json");
+  }
+
+  // the trainer's options: a config file first, then the flags on top
+  if (const auto config = arguments.Optional("--config")) {
+    if (have_run) {
+      throw InputError("asl " + arguments.command() +
+                       ": --config cannot change a run being resumed (its options are in " +
+                       (out / rl::ExplorationRun::kFileName).string() + ")");
+    }
+    run.trainer = rl::TrainerOptionsFromJson(ParseJsonText(ReadFile(*config), *config), *config);
+  }
+  if (!finetune) {
+    if (const auto algo = arguments.Optional("--algo")) {
+      rl::Algo parsed = rl::Algo::kRppo;
+      try {
+        parsed = rl::ParseAlgo(*algo);
+      } catch (const InputError& error) {
+        throw InputError("asl train: --algo: " + std::string(error.what()));
+      }
+      if (have_run && parsed != run.trainer.network.algo) {
+        throw InputError("asl train: " + out.string() + " trains " +
+                         rl::ToString(run.trainer.network.algo) + "; drop --algo to resume it");
+      }
+      run.trainer.network.algo = parsed;
+    }
+  }
+  const long long steps = arguments.Integer("--steps", have_run ? run.trainer.total_steps : -1);
+  if (steps <= 0) {
+    throw InputError("asl " + arguments.command() +
+                     ": --steps is required and must be > 0 (e.g. --steps 500000)");
+  }
+  run.trainer.total_steps = steps;
+  run.trainer.seed =
+      static_cast<uint64_t>(arguments.Integer("--seed", static_cast<long long>(run.trainer.seed)));
+  run.trainer.num_envs = static_cast<int>(arguments.Integer("--envs", run.trainer.num_envs));
+  run.trainer.checkpoint_every_updates = static_cast<int>(
+      arguments.Integer("--checkpoint-every", run.trainer.checkpoint_every_updates));
+  run.trainer.run_dir = out.string();
+  run.trainer.resume = resume;
+
+  if (finetune) {
+    const auto from = arguments.Optional("--from");
+    if (!from && !have_run) {
+      arguments.String("--from", "the source checkpoint, e.g. runs/simple/checkpoint.ckpt");
+    }
+    if (from) {
+      // the fine-tuned network and its observations are those of the source
+      const rl::Checkpoint source = rl::LoadCheckpoint(*from);
+      if (!have_run) {
+        run.trainer.network = source.options.network;
+        run.trainer.observation = source.options.observation;
+        run.env.use_depth = source.env_channels == 4;
+        run.env.include_state = source.input.state_size > 0;
+        run.env.camera.width = source.input.width;
+        run.env.camera.height = source.input.height;
+      }
+      run.trainer.transfer.source_checkpoint = *from;
+    }
+    run.trainer.transfer.freeze_trunk_updates = static_cast<int>(
+        arguments.Integer("--freeze-trunk", run.trainer.transfer.freeze_trunk_updates));
+  }
+  ReadEnvFlags(arguments, run.env);
+  arguments.Finish();
+  if (have_run && !SameJson(rl::EnvOptionsToJson(run.env), rl::EnvOptionsToJson(stored.env))) {
+    throw InputError("asl " + arguments.command() + ": the environment flags differ from those " +
+                     out.string() + " was started with (see its run.json); drop them to resume");
+  }
+  rl::Validate(run.trainer);
+
+  // load what the run needs before creating anything on disk
+  const sim::WorldSpec world = sim::LoadWorld(run.world_path);
+  const sim::RobotModel robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (error) {
+    throw InputError(out.string() + ": cannot create the run folder: " + error.message());
+  }
+  SaveExplorationRun(out, run);
+
+  rl::ExplorationEnvOptions env_options = run.env;
+  env_options.simulator.seed = run.trainer.seed;
+  env_options.camera.seed = run.trainer.seed;
+  rl::PrepareProcessForTraining();
+
+  ProgressBar bar(arguments.command(), static_cast<double>(run.trainer.total_steps));
+  rl::Trainer* trainer_pointer = nullptr;
+  double last_return = std::nan("");
+  rl::TrainerCallbacks callbacks;
+  callbacks.on_episode = [&](const rl::EpisodeStats&) {
+    if (g_stop_requested.load() && trainer_pointer != nullptr) trainer_pointer->RequestStop();
+  };
+  callbacks.on_update = [&](const rl::UpdateStats& stats) {
+    if (std::isfinite(stats.mean_return)) last_return = stats.mean_return;
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "update %lld  return %.1f  %.0f steps/s",
+                  static_cast<long long>(stats.update), last_return, stats.steps_per_s);
+    bar.Update(static_cast<double>(stats.env_steps), detail);
+    if (g_stop_requested.load() && trainer_pointer != nullptr) trainer_pointer->RequestStop();
+  };
+  rl::Trainer trainer(run.trainer, rl::MakeExplorationEnvFactory(world, robot, env_options),
+                      callbacks);
+  trainer_pointer = &trainer;
+  if (!json_output) {
+    std::fprintf(stderr, "%s", rl::FormatLayerTable(trainer.network_summary()).c_str());
+    if (trainer.resumed()) {
+      std::fprintf(stderr, "resuming %s at update %lld (%lld steps)\n", out.string().c_str(),
+                   static_cast<long long>(trainer.progress().updates),
+                   static_cast<long long>(trainer.progress().env_steps));
+    }
+    if (finetune && trainer.transfer_report().copied > 0) {
+      std::fprintf(stderr, "transfer: %d tensors copied, %d kept as initialised\n",
+                   trainer.transfer_report().copied, trainer.transfer_report().skipped);
+    }
+  }
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+  const rl::RunSummary summary = trainer.Run();
+  bar.Finish();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const double sgemm_gflops = rl::MeasureSgemmGflops(run.trainer.learner_threads);
+
+  nlohmann::json result = {
+      {"run", out.string()},
+      {"checkpoint", (out / rl::Trainer::kCheckpointFile).string()},
+      {"world", run.world_path},
+      {"algo", rl::ToString(run.trainer.network.algo)},
+      {"updates", summary.progress.updates},
+      {"env_steps", summary.progress.env_steps},
+      {"episodes", summary.progress.episodes},
+      {"steps_this_run", summary.steps_this_run},
+      {"stopped", summary.stopped},
+      {"resumed", trainer.resumed()},
+      {"env_steps_per_s", summary.env_steps_per_s},
+      {"collect_steps_per_s", summary.collect_steps_per_s},
+      {"learner_gflops", summary.learner_gflops},
+      {"sgemm_gflops", sgemm_gflops},
+      {"learner_sgemm_fraction", sgemm_gflops > 0 ? summary.learner_gflops / sgemm_gflops : 0.0},
+      {"skipped_gradient_steps", summary.skipped_steps},
+      {"last_mean_return",
+       std::isfinite(last_return) ? nlohmann::json(last_return) : nlohmann::json()},
+  };
+  if (finetune) {
+    result["transfer_copied"] = trainer.transfer_report().copied;
+    result["transfer_skipped"] = trainer.transfer_report().skipped;
+  }
+  if (json_output) {
+    PrintJson(result);
+  } else {
+    std::printf(
+        "%s: %lld updates, %lld steps, %.0f steps/s (collection alone %.0f), learner "
+        "%.1f GFLOP/s = %.0f%% of sgemm; checkpoint %s\n",
+        summary.stopped ? "stopped" : "done", static_cast<long long>(summary.progress.updates),
+        static_cast<long long>(summary.progress.env_steps), summary.env_steps_per_s,
+        summary.collect_steps_per_s, summary.learner_gflops,
+        100.0 * result["learner_sgemm_fraction"].get<double>(),
+        result["checkpoint"].get<std::string>().c_str());
+  }
+  return 0;
+}
+
+const bool registered_train = RegisterCommand({
+    .name = "train",
+    .summary = "train the exploration policy (PPO / RPPO) in a world",
+    .usage = std::string("  --algo rppo|ppo|conv     network (default rppo)\n") + kTrainUsage +
+             kEnvFlagsUsage + "  --json                   print the summary as JSON\n",
+    .run = [](Arguments& arguments) { return RunTraining(arguments, false); },
+});
+
+const bool registered_finetune = RegisterCommand({
+    .name = "finetune",
+    .summary = "fine-tune a trained policy in another world (transfer learning)",
+    .usage = std::string(kFinetuneExtraUsage) + kTrainUsage + kEnvFlagsUsage +
+             "  --json                   print the summary as JSON\n",
+    .run = [](Arguments& arguments) { return RunTraining(arguments, true); },
+});
+
+}  // namespace
+}  // namespace asl::cli

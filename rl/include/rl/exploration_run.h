@@ -1,0 +1,41 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "rl/exploration_env.h"
+#include "rl/options.h"
+
+/// @file
+/// A training run of the exploration task as one value: which world, how the env is set up,
+/// and the trainer's options. Written to `<run>/run.json` when a run starts, so that a resume,
+/// an evaluation or the GUI rebuilds exactly the same environments. The CLI and the GUI both
+/// go through it.
+
+namespace asl::rl {
+
+struct ExplorationRun {
+  std::string world_path;     ///< the world file, as given (relative to the working folder)
+  ExplorationEnvOptions env;  ///< the env (the simulator's seed is the trainer's seed)
+  TrainerOptions trainer;
+  static constexpr const char* kFileName = "run.json";
+};
+
+/// "planar" / "wheeled". @throws InputError listing the valid names.
+sim::DriveModel ParseDriveModel(const std::string& name);
+std::string ToString(sim::DriveModel model);
+
+/// The env options a run file stores: drive model, control period, camera resolution and
+/// noise, depth and state, MAX_T, reward constants. (Everything else keeps its default.)
+nlohmann::json EnvOptionsToJson(const ExplorationEnvOptions& options);
+/// Strict inverse: unknown keys are errors. @throws InputError "<source>: <path>: ...".
+ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::string& source);
+
+/// Writes `<run_dir>/run.json` atomically. @throws InputError when the folder is not writable.
+void SaveExplorationRun(const std::filesystem::path& run_dir, const ExplorationRun& run);
+/// Reads `<run_dir>/run.json`. @throws InputError naming the file and the field.
+ExplorationRun LoadExplorationRun(const std::filesystem::path& run_dir);
+
+}  // namespace asl::rl

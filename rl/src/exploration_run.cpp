@@ -1,0 +1,103 @@
+#include "rl/exploration_run.h"
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/json_reader.h"
+
+namespace asl::rl {
+
+sim::DriveModel ParseDriveModel(const std::string& name) {
+  if (name == "planar") return sim::DriveModel::kPlanar;
+  if (name == "wheeled") return sim::DriveModel::kWheeled;
+  throw InputError("unknown drive model \"" + name + "\" (use planar or wheeled)");
+}
+
+std::string ToString(sim::DriveModel model) {
+  return model == sim::DriveModel::kPlanar ? "planar" : "wheeled";
+}
+
+nlohmann::json EnvOptionsToJson(const ExplorationEnvOptions& options) {
+  const sim::OdometryNoise& noise = options.simulator.odometry_noise;
+  return {
+      {"drive_model", ToString(options.simulator.drive_model)},
+      {"control_period_s", options.simulator.control_period_s},
+      {"camera_width", options.camera.width},
+      {"camera_height", options.camera.height},
+      {"depth_noise_stddev_m", options.camera.depth_noise_stddev_m},
+      {"color_noise_stddev", options.camera.color_noise_stddev},
+      {"use_depth", options.use_depth},
+      {"include_state", options.include_state},
+      {"max_steps", options.max_steps},
+      {"collision_reward", options.reward.collision_reward},
+      {"spin_reward", options.reward.spin_reward},
+      {"odometry_noise",
+       {{"translation_per_m", noise.translation_per_m},
+        {"translation_per_rad", noise.translation_per_rad},
+        {"rotation_per_rad", noise.rotation_per_rad},
+        {"rotation_per_m", noise.rotation_per_m}}},
+  };
+}
+
+ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::string& source) {
+  JsonObject object(json, source, "env");
+  ExplorationEnvOptions options;
+  try {
+    options.simulator.drive_model = ParseDriveModel(object.String("drive_model", "planar"));
+  } catch (const InputError& error) {
+    object.Fail("drive_model", error.what());
+  }
+  options.simulator.control_period_s =
+      object.Number("control_period_s", options.simulator.control_period_s);
+  options.camera.width = static_cast<int>(object.Integer("camera_width", options.camera.width));
+  options.camera.height = static_cast<int>(object.Integer("camera_height", options.camera.height));
+  options.camera.depth_noise_stddev_m =
+      object.Number("depth_noise_stddev_m", options.camera.depth_noise_stddev_m);
+  options.camera.color_noise_stddev =
+      object.Number("color_noise_stddev", options.camera.color_noise_stddev);
+  options.use_depth = object.Bool("use_depth", options.use_depth);
+  options.include_state = object.Bool("include_state", options.include_state);
+  options.max_steps = static_cast<int>(object.Integer("max_steps", options.max_steps));
+  options.reward.collision_reward =
+      object.Number("collision_reward", options.reward.collision_reward);
+  options.reward.spin_reward = object.Number("spin_reward", options.reward.spin_reward);
+  if (object.Has("odometry_noise")) {
+    JsonObject noise = object.Object("odometry_noise");
+    sim::OdometryNoise& n = options.simulator.odometry_noise;
+    n.translation_per_m = noise.Number("translation_per_m", n.translation_per_m);
+    n.translation_per_rad = noise.Number("translation_per_rad", n.translation_per_rad);
+    n.rotation_per_rad = noise.Number("rotation_per_rad", n.rotation_per_rad);
+    n.rotation_per_m = noise.Number("rotation_per_m", n.rotation_per_m);
+    noise.Finish();
+  }
+  object.Finish();
+  if (options.camera.width < 8 || options.camera.height < 8) {
+    object.Fail("camera_width", "the camera needs at least 8 x 8 pixels");
+  }
+  if (options.max_steps < 1) object.Fail("max_steps", "must be >= 1");
+  return options;
+}
+
+void SaveExplorationRun(const std::filesystem::path& run_dir, const ExplorationRun& run) {
+  const nlohmann::json json = {{"version", 1},
+                               {"world", run.world_path},
+                               {"env", EnvOptionsToJson(run.env)},
+                               {"trainer", ToJson(run.trainer)}};
+  WriteFileAtomically(run_dir / ExplorationRun::kFileName, json.dump(2) + "\n");
+}
+
+ExplorationRun LoadExplorationRun(const std::filesystem::path& run_dir) {
+  const std::filesystem::path path = run_dir / ExplorationRun::kFileName;
+  const std::string source = path.string();
+  const nlohmann::json json = ParseJsonText(ReadFile(path), source);
+  JsonObject root(json, source, "");
+  if (root.Integer("version") != 1)
+    root.Fail("version", "unsupported version (this build reads 1)");
+  ExplorationRun run;
+  run.world_path = root.String("world");
+  run.env = EnvOptionsFromJson(root.Get("env").raw(), source);
+  run.trainer = TrainerOptionsFromJson(root.Get("trainer").raw(), source);
+  root.Finish();
+  return run;
+}
+
+}  // namespace asl::rl
