@@ -264,11 +264,15 @@ void GMapping::ProcessCurrentScan(const LaserScan& scan) {
     last_neff_ = double(particles_.size());
   }
 
-  // map update: each particle registers the scan in its own map at its own pose
-  for (Particle& p : particles_) {
-    RegisterScan(p, scan);
-    p.X_WR_at_last_processed = p.X_WR;
+  // map update: each particle registers the scan in its own map at its own pose; the first
+  // scan is drawn once, at the common start pose, and shared by all
+  if (processed_scans_ == 0) {
+    RegisterScan(particles_.front(), scan);
+    for (Particle& p : particles_) p.map = particles_.front().map;
+  } else {
+    for (Particle& p : particles_) RegisterScan(p, scan);
   }
+  for (Particle& p : particles_) p.X_WR_at_last_processed = p.X_WR;
   odometry_at_last_processed_ = *last_odometry_;
   time_of_last_processed_s_ = scan.time_s;
   linear_since_processed_m_ = 0.0;

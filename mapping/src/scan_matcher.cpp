@@ -13,33 +13,74 @@ bool IsFreeOrUnknown(const GridCell& cell) {
   return cell.visits == 0 || cell.hits * 10 < cell.visits;
 }
 
+// exp(-x) for the small x of the score (x = d²/sigma <= ~0.25 inside the kernel): a degree-5
+// Taylor polynomial, relative error < 1e-5 there; larger x falls back to std::exp.
+inline float ExpNegative(float x) {
+  if (x > 0.5f) return std::exp(-x);
+  return 1.0f - x * (1.0f - x * (0.5f - x * (1.0f / 6 - x * (1.0f / 24 - x * (1.0f / 120)))));
+}
+
+// Floor of a float as an int, without the libm call.
+inline int FastFloor(float v) {
+  const int i = int(v);
+  return i - (v < float(i));
+}
+
 // The shared inner loop of the score and the likelihood: squared distance (m²) from each beam
 // endpoint to the nearest matching cell mean in the kernel, or a negative value when none.
+// Most kernels (with their "free" neighbours) fall inside one patch: that case reads the patch
+// directly, the rest goes through OccupancyGrid::Cell.
 template <typename PerBeam>
 void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const PreparedScan& scan,
                       int kernel_size, PerBeam&& per_beam) {
-  const double c = std::cos(X_WR.theta), s = std::sin(X_WR.theta);
-  const double inv_res = 1.0 / grid.resolution_m();
-  const double mean_scale = grid.resolution_m() / GridCell::kMeanScale;
-  const double res = grid.resolution_m();
+  constexpr int kBits = OccupancyGrid::kPatchBits;
+  constexpr int kMask = OccupancyGrid::kPatchMask;
+  const float c = float(std::cos(X_WR.theta)), s = float(std::sin(X_WR.theta));
+  const float tx = float(X_WR.x), ty = float(X_WR.y);
+  const float res = float(grid.resolution_m());
+  const float inv_res = 1.0f / res;
+  const float mean_scale = res / GridCell::kMeanScale;
+  const int k = kernel_size;
   const size_t n = scan.hit_x.size();
   for (size_t i = 0; i < n; ++i) {
-    const double hx = X_WR.x + c * scan.hit_x[i] - s * scan.hit_y[i];
-    const double hy = X_WR.y + s * scan.hit_x[i] + c * scan.hit_y[i];
-    const double fx = X_WR.x + c * scan.free_x[i] - s * scan.free_y[i];
-    const double fy = X_WR.y + s * scan.free_x[i] + c * scan.free_y[i];
-    const int ihx = int(std::floor(hx * inv_res)), ihy = int(std::floor(hy * inv_res));
-    const int ofx = int(std::floor(fx * inv_res)) - ihx, ofy = int(std::floor(fy * inv_res)) - ihy;
-    double best = -1.0;
-    for (int xx = -kernel_size; xx <= kernel_size; ++xx) {
-      for (int yy = -kernel_size; yy <= kernel_size; ++yy) {
-        const int cx = ihx + xx, cy = ihy + yy;
-        const GridCell& cell = grid.Cell(cx, cy);
-        if (!IsOccupied(cell) || !IsFreeOrUnknown(grid.Cell(cx + ofx, cy + ofy))) continue;
-        const double mx = (cx + 0.5) * res + cell.mean_x * mean_scale;
-        const double my = (cy + 0.5) * res + cell.mean_y * mean_scale;
-        const double d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
-        if (best < 0.0 || d2 < best) best = d2;
+    const float hx = tx + c * scan.hit_x[i] - s * scan.hit_y[i];
+    const float hy = ty + s * scan.hit_x[i] + c * scan.hit_y[i];
+    const float fx = tx + c * scan.free_x[i] - s * scan.free_y[i];
+    const float fy = ty + s * scan.free_x[i] + c * scan.free_y[i];
+    const int ihx = FastFloor(hx * inv_res), ihy = FastFloor(hy * inv_res);
+    const int ofx = FastFloor(fx * inv_res) - ihx, ofy = FastFloor(fy * inv_res) - ihy;
+    float best = -1.0f;
+    const int x0 = ihx - k - 1, x1 = ihx + k + 1, y0 = ihy - k - 1, y1 = ihy + k + 1;
+    const bool one_patch = (x0 >> kBits) == (x1 >> kBits) && (y0 >> kBits) == (y1 >> kBits) &&
+                           ofx >= -1 && ofx <= 1 && ofy >= -1 && ofy <= 1;
+    if (one_patch) {
+      const GridCell* cells = grid.PatchCells(ihx >> kBits, ihy >> kBits);
+      if (cells == nullptr) {
+        per_beam(-1.0f);  // nothing known around the endpoint
+        continue;
+      }
+      for (int cy = ihy - k; cy <= ihy + k; ++cy) {
+        for (int cx = ihx - k; cx <= ihx + k; ++cx) {
+          const GridCell& cell = cells[((cy & kMask) << kBits) | (cx & kMask)];
+          if (!IsOccupied(cell)) continue;
+          const GridCell& front = cells[(((cy + ofy) & kMask) << kBits) | ((cx + ofx) & kMask)];
+          if (!IsFreeOrUnknown(front)) continue;
+          const float mx = (float(cx) + 0.5f) * res + float(cell.mean_x) * mean_scale;
+          const float my = (float(cy) + 0.5f) * res + float(cell.mean_y) * mean_scale;
+          const float d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
+          if (best < 0.0f || d2 < best) best = d2;
+        }
+      }
+    } else {
+      for (int cy = ihy - k; cy <= ihy + k; ++cy) {
+        for (int cx = ihx - k; cx <= ihx + k; ++cx) {
+          const GridCell& cell = grid.Cell(cx, cy);
+          if (!IsOccupied(cell) || !IsFreeOrUnknown(grid.Cell(cx + ofx, cy + ofy))) continue;
+          const float mx = (float(cx) + 0.5f) * res + float(cell.mean_x) * mean_scale;
+          const float my = (float(cy) + 0.5f) * res + float(cell.mean_y) * mean_scale;
+          const float d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
+          if (best < 0.0f || d2 < best) best = d2;
+        }
       }
     }
     per_beam(best);
@@ -78,10 +119,10 @@ PreparedScan PrepareScan(const LaserScan& scan, const Pose2& X_RL, double max_ra
 
 double ScanScore(const OccupancyGrid& grid, const Pose2& X_WR, const PreparedScan& scan,
                  const ScanMatcherOptions& options) {
-  double score = 0.0;
-  const double inv_sigma = 1.0 / options.sigma;
-  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](double d2) {
-    if (d2 >= 0.0) score += std::exp(-d2 * inv_sigma);
+  float score = 0.0f;
+  const float inv_sigma = float(1.0 / options.sigma);
+  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](float d2) {
+    if (d2 >= 0.0f) score += ExpNegative(d2 * inv_sigma);
   });
   return score;
 }
@@ -92,9 +133,9 @@ ScanLikelihood ScanScoreAndLikelihood(const OccupancyGrid& grid, const Pose2& X_
   const double inv_sigma = 1.0 / options.sigma;
   const double inv_lsigma = 1.0 / options.lsigma;
   const double no_hit = -0.5 * inv_lsigma;
-  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](double d2) {
-    if (d2 >= 0.0) {
-      result.score += std::exp(-d2 * inv_sigma);
+  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](float d2) {
+    if (d2 >= 0.0f) {
+      result.score += ExpNegative(d2 * inv_sigma);
       result.log_likelihood += -d2 * inv_lsigma;
       ++result.matched_beams;
     } else {

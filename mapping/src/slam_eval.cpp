@@ -85,6 +85,7 @@ SlamEvalResult RunSlamEval(const SlamEvalOptions& options) {
   for (const CarmenScan& scan : log.scans) result.reference.push_back(scan.X_OR);
   result.odometry = MakeNoisyOdometry(result.reference, options.noise, options.seed);
 
+  if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
   if (!options.noisy_log_path.empty()) {
     CarmenLog noisy;
     noisy.params = log.params;
@@ -140,6 +141,7 @@ SlamEvalResult RunSlamEval(const SlamEvalOptions& options) {
   result.realtime_factor =
       result.processing_s > 0 ? result.log_duration_s / result.processing_s : 0;
   result.peak_map_mb = peak_map_bytes / (1024.0 * 1024.0);
+  result.best_map_mb = double(filter.BestMap().PatchBytes()) / (1024.0 * 1024.0);
   result.peak_rss_mb = PeakResidentMegabytes();
 
   // map files: PGM+YAML, PNG (SLAM red, reference aligned onto it in blue), trajectory CSV

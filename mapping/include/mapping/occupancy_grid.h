@@ -77,6 +77,15 @@ class OccupancyGrid {
     return patch->cells[((iy & kPatchMask) << kPatchBits) | (ix & kPatchMask)];
   }
 
+  /// The kPatchSize² cells (row-major) of the patch at absolute patch coordinates (px, py),
+  /// i.e. cells [px·kPatchSize, (px+1)·kPatchSize) along x; null when nothing was written there.
+  const GridCell* PatchCells(int px, int py) const {
+    const unsigned ux = unsigned(px - patch_x0_), uy = unsigned(py - patch_y0_);
+    if (ux >= unsigned(patches_x_) || uy >= unsigned(patches_y_)) return nullptr;
+    const Patch* patch = patches_[size_t(uy) * patches_x_ + ux].get();
+    return patch == nullptr ? nullptr : patch->cells.data();
+  }
+
   /// World position of the mean endpoint of a cell (its centre if it has no hits) (m).
   Eigen::Vector2d CellMean(int ix, int iy) const;
 

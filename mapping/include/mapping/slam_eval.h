@@ -63,6 +63,7 @@ struct SlamEvalResult {
   double realtime_factor = 0.0;  ///< log_duration_s / processing_s
   double peak_rss_mb = 0.0;      ///< peak resident memory of the process (MiB)
   double peak_map_mb = 0.0;      ///< peak distinct map patch memory of all particles (MiB)
+  double best_map_mb = 0.0;      ///< patch memory of the best particle's final map alone (MiB)
   std::vector<Pose2> reference;  ///< per scan
   std::vector<Pose2> odometry;   ///< per scan, noisy
   std::vector<Pose2> estimate;   ///< per scan, best particle at the end
