@@ -22,6 +22,7 @@ WorldView::WorldView(WorldScene* scene, QWidget* parent)
   setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
   setResizeAnchor(QGraphicsView::AnchorViewCenter);
   setMouseTracking(true);
+  setRubberBandSelectionMode(Qt::ContainsItemShape);  // a band selects what it encloses
   setFocusPolicy(Qt::StrongFocus);
   scale(60.0, 60.0);
   connect(scene, &WorldScene::toolChanged, this, &WorldView::UpdateDragMode);

@@ -1,0 +1,17 @@
+# Qt Test suites for app/: the editor's document and commands, the scene driven by real mouse
+# events, and the main window. They run offscreen (no display needed).
+function(asl_add_qt_test name)
+  add_executable(${name} ${name}.cpp test_support.h)
+  target_link_libraries(${name} PRIVATE asl::gui Qt6::Test)
+  target_compile_definitions(${name} PRIVATE ASL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  asl_set_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+    TIMEOUT 120
+    LABELS app)
+endfunction()
+
+asl_add_qt_test(world_document_test)
+asl_add_qt_test(world_editor_test)
