@@ -59,13 +59,18 @@ const RgbdImage& KinectCamera::Capture(const RenderScene& scene, const Eigen::Is
   // depth: noise on what is measured, then the sensor's range
   const auto min_depth = static_cast<float>(options_.min_depth_m);
   const auto max_depth = static_cast<float>(options_.max_depth_m);
-  const bool depth_noise = options_.depth_noise_stddev_m > 0.0;
-  std::normal_distribution<float> depth_noise_m(0.0f,
-                                                static_cast<float>(options_.depth_noise_stddev_m));
-  for (float& depth : image_.depth_m) {
-    float measured = depth;
-    if (depth_noise && std::isfinite(measured)) measured += depth_noise_m(rng_);
-    depth = (measured >= min_depth && measured <= max_depth) ? measured : options_.invalid_depth_m;
+  const float invalid = options_.invalid_depth_m;
+  float* __restrict depth = image_.depth_m.data();
+  const size_t pixels = image_.depth_m.size();
+  if (options_.depth_noise_stddev_m > 0.0) {
+    std::normal_distribution<float> noise(0.0f, static_cast<float>(options_.depth_noise_stddev_m));
+    for (size_t i = 0; i < pixels; ++i) {
+      if (std::isfinite(depth[i])) depth[i] += noise(rng_);
+    }
+  }
+  // (infinity, the sky, fails the range test too)
+  for (size_t i = 0; i < pixels; ++i) {
+    depth[i] = (depth[i] >= min_depth && depth[i] <= max_depth) ? depth[i] : invalid;
   }
 
   // colour noise, rounded and clamped to 8 bits

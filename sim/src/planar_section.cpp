@@ -300,9 +300,10 @@ PlanarSection BuildSection(const WorldSpec& world, const SectionOptions& options
     if (!AnyHeightWithin(options.heights_m, wall.height_m)) continue;
     const Eigen::Vector2d d = wall.end_m - wall.start_m;
     const Eigen::Vector2d mid = 0.5 * (wall.start_m + wall.end_m);
+    // half a thickness beyond each end, as the simulator's and the renderer's walls
     SectionElement e;
     e.type = SectionElement::Type::kRect;
-    e.half_extent_m = {0.5 * d.norm(), 0.5 * wall.thickness_m};
+    e.half_extent_m = {0.5 * (d.norm() + wall.thickness_m), 0.5 * wall.thickness_m};
     e.SetPose({mid.x(), mid.y(), std::atan2(d.y(), d.x())});
     SetBound(e);
     section.elements.push_back(std::move(e));

@@ -1,7 +1,9 @@
 #include "sim/rasterizer.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "common/error.h"
@@ -17,6 +19,10 @@ struct Edge {
   float a = 0.0f, b = 0.0f, c = 0.0f;
   float operator()(float x, float y) const { return a * x + b * y + c; }
 };
+
+uint32_t Pack(const std::array<uint8_t, 3>& rgb) {
+  return uint32_t{rgb[0]} | uint32_t{rgb[1]} << 8 | uint32_t{rgb[2]} << 16;
+}
 
 Edge MakeEdge(const Eigen::Vector2f& p, const Eigen::Vector2f& q) {
   const bool canonical = p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
@@ -76,14 +82,9 @@ void Rasterizer::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
   // background: the sky colour, no surface
   const Color& sky = scene.lighting().sky_color;
   const auto to8 = [](float v) {
-    return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255));
+    return static_cast<uint32_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255));
   };
-  const uint8_t sky_rgb[3] = {to8(sky.r), to8(sky.g), to8(sky.b)};
-  for (size_t i = 0; i < pixels; ++i) {
-    image.rgb[3 * i] = sky_rgb[0];
-    image.rgb[3 * i + 1] = sky_rgb[1];
-    image.rgb[3 * i + 2] = sky_rgb[2];
-  }
+  color_.assign(pixels, to8(sky.r) | to8(sky.g) << 8 | to8(sky.b) << 16);
 
   // the frustum's side planes through the optical centre, unit normals pointing outwards
   const auto near = static_cast<float>(k.near_m);
@@ -128,7 +129,7 @@ void Rasterizer::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
       const int in_front = (a.z() >= near) + (b.z() >= near) + (c.z() >= near);
       if (in_front == 0) continue;
       if (in_front == 3) {
-        DrawTriangle(a, b, c, object.shaded[t], image);
+        DrawTriangle(a, b, c, Pack(object.shaded[t]));
         continue;
       }
       // near-plane clipping (Sutherland-Hodgman on one plane): 3 or 4 vertices remain
@@ -149,20 +150,33 @@ void Rasterizer::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
         }
       }
       for (int i = 1; i + 1 < count; ++i) {
-        DrawTriangle(polygon[0], polygon[i], polygon[i + 1], object.shaded[t], image);
+        DrawTriangle(polygon[0], polygon[i], polygon[i + 1], Pack(object.shaded[t]));
       }
     }
   }
 
-  for (size_t i = 0; i < pixels; ++i) {
-    const float inverse = inverse_depth_[i];
-    image.depth_m[i] = inverse > 0.0f ? 1.0f / inverse : std::numeric_limits<float>::infinity();
+  // expand: depth in metres, colour to 8-bit RGB
+  const float* __restrict inverse = inverse_depth_.data();
+  const uint32_t* __restrict packed = color_.data();
+  float* __restrict depth = image.depth_m.data();
+  uint8_t* __restrict rgb = image.rgb.data();
+  // 1/z is 0 where nothing was drawn, and 1 / 0 is +infinity: no branch, so it vectorizes
+  static_assert(std::numeric_limits<float>::is_iec559);
+  for (size_t i = 0; i < pixels; ++i) depth[i] = 1.0f / inverse[i];
+  // one 4-byte store per pixel (R, G, B, 0 in little-endian order); the next pixel overwrites
+  // the 0, and the last pixel is written byte by byte
+  static_assert(std::endian::native == std::endian::little);
+  for (size_t i = 0; i + 1 < pixels; ++i) std::memcpy(rgb + 3 * i, packed + i, 4);
+  if (pixels > 0) {
+    const uint32_t last = packed[pixels - 1];
+    rgb[3 * pixels - 3] = static_cast<uint8_t>(last);
+    rgb[3 * pixels - 2] = static_cast<uint8_t>(last >> 8);
+    rgb[3 * pixels - 1] = static_cast<uint8_t>(last >> 16);
   }
 }
 
 void Rasterizer::DrawTriangle(const Eigen::Vector3f& a, const Eigen::Vector3f& b,
-                              const Eigen::Vector3f& c, const std::array<uint8_t, 3>& color,
-                              RgbdImage& image) {
+                              const Eigen::Vector3f& c, uint32_t color) {
   const CameraIntrinsics& k = intrinsics_;
   const auto fx = static_cast<float>(k.fx);
   const auto fy = static_cast<float>(k.fy);
@@ -205,20 +219,26 @@ void Rasterizer::DrawTriangle(const Eigen::Vector3f& a, const Eigen::Vector3f& b
   const float dz_dy = (e[0].b * iz[0] + e[1].b * iz[1] + e[2].b * iz[2]) * inv_area;
   const float dz_0 = (e[0].c * iz[0] + e[1].c * iz[1] + e[2].c * iz[2]) * inv_area;
 
+  // 1/a per edge: for a shared edge both triangles hold exactly negated a, b, c, so the
+  // bounds -(b y + c) / a below are bit-identical and their spans meet without cracks
+  float inverse_a[3];
+  for (int i = 0; i < 3; ++i) inverse_a[i] = e[i].a != 0.0f ? 1.0f / e[i].a : 0.0f;
   const auto width = static_cast<float>(k.width);
+  float* __restrict depth_row = inverse_depth_.data();
+  uint32_t* __restrict color_row = color_.data();
   for (int v = row_begin; v <= row_end; ++v) {
     const float py = v + 0.5f;
-    // the span of pixel centres where every edge function is >= 0, solved per edge; the bound
-    // of a shared edge is computed identically by both triangles, so spans meet exactly
+    // the span of pixel centres where every edge function is >= 0, solved per edge
     int lo = col_lo;
     int hi = col_hi;
-    for (const Edge& edge : e) {
+    for (int i = 0; i < 3; ++i) {
+      const Edge& edge = e[i];
       const float rest = edge.b * py + edge.c;
       if (edge.a == 0.0f) {
         if (rest < 0.0f) hi = -1;
         continue;
       }
-      const float bound = -rest / edge.a;  // w(x) >= 0 left or right of this x
+      const float bound = -rest * inverse_a[i];  // w(x) >= 0 on one side of this x
       if (edge.a > 0.0f) {
         lo = std::max(lo, static_cast<int>(std::clamp(std::ceil(bound - 0.5f), -1.0f, width)));
       } else {
@@ -227,16 +247,15 @@ void Rasterizer::DrawTriangle(const Eigen::Vector3f& a, const Eigen::Vector3f& b
     }
     if (lo > hi) continue;
     const size_t row = static_cast<size_t>(v) * k.width;
-    float inverse = dz_dx * (lo + 0.5f) + dz_dy * py + dz_0;
-    for (int u = lo; u <= hi; ++u, inverse += dz_dx) {
-      float& stored = inverse_depth_[row + u];
-      if (inverse > stored) {
-        stored = inverse;
-        uint8_t* rgb = &image.rgb[3 * (row + u)];
-        rgb[0] = color[0];
-        rgb[1] = color[1];
-        rgb[2] = color[2];
-      }
+    float* __restrict z = depth_row + row;
+    uint32_t* __restrict c = color_row + row;
+    const float start = dz_dx * (lo + 0.5f) + dz_dy * py + dz_0;
+    // branch-free so that the compiler vectorizes the z-test
+    for (int u = lo; u <= hi; ++u) {
+      const float inverse = start + dz_dx * static_cast<float>(u - lo);
+      const bool closer = inverse > z[u];
+      z[u] = closer ? inverse : z[u];
+      c[u] = closer ? color : c[u];
     }
   }
 }

@@ -172,7 +172,8 @@ void RenderScene::Build(const RobotModel* robot) {
     }
   }
 
-  // walls: boxes along their centre line, from the floor up
+  // walls: boxes along their centre line, from the floor up, half a thickness longer at each
+  // end so that walls meeting at a corner close it (as the simulator's Bullet walls)
   for (size_t i = 0; i < world_.walls.size(); ++i) {
     const Wall& wall = world_.walls[i];
     const Eigen::Vector2d d = wall.end_m - wall.start_m;
@@ -181,7 +182,7 @@ void RenderScene::Build(const RobotModel* robot) {
     object.kind = RenderObjectKind::kWall;
     object.source_index = static_cast<int>(i);
     object.albedo = wall.color;
-    SetGeometry(tessellate::Box({d.norm(), wall.thickness_m, wall.height_m}),
+    SetGeometry(tessellate::Box({d.norm() + wall.thickness_m, wall.thickness_m, wall.height_m}),
                 Translation(0.0f, 0.0f, 0.5f * static_cast<float>(wall.height_m)), object);
     object.X_WO = PoseOnFloor({mid.x(), mid.y(), std::atan2(d.y(), d.x())});
     objects_.push_back(std::move(object));

@@ -32,7 +32,7 @@ class BulletReference {
     for (const Wall& wall : world.walls) {
       const Eigen::Vector2d d = wall.end_m - wall.start_m;
       const Eigen::Vector2d mid = 0.5 * (wall.start_m + wall.end_m);
-      Add(Box({d.norm(), wall.thickness_m, wall.height_m}),
+      Add(Box({d.norm() + wall.thickness_m, wall.thickness_m, wall.height_m}),
           Pose(mid.x(), mid.y(), 0.5 * wall.height_m, std::atan2(d.y(), d.x())));
     }
     for (const Obstacle& obstacle : world.obstacles) {

@@ -39,13 +39,15 @@ TEST(GroundTruth, WallCellsAreOccupiedAndTheInsideIsFree) {
     EXPECT_TRUE(grid.IsOccupied({2.05, t}));
     EXPECT_TRUE(grid.IsOccupied({-2.05, t}));
   }
-  // walls 0.1 m thick on a 0.05 m grid aligned with their faces: exactly 2 cells thick
-  // (plus the cells at the ends); the inside and the outside are free
+  // walls 0.1 m thick on a 0.05 m grid aligned with their faces: exactly 2 cells thick; they
+  // reach half a thickness beyond their ends, closing the corners; inside and outside are free
+  EXPECT_TRUE(grid.IsOccupied({2.08, -1.58}));
   EXPECT_FALSE(grid.IsOccupied({0.0, 0.0}));
   EXPECT_FALSE(grid.IsOccupied({1.97, 1.47}));
   EXPECT_FALSE(grid.IsOccupied({0.0, 1.83}));
-  const size_t expected_cells = 2 * (82 * 2) + 2 * (62 * 2);  // wall lengths 4.1 and 3.1 m
-  EXPECT_NEAR(static_cast<double>(grid.OccupiedCount()), expected_cells, 8.0);
+  // the ring between the 4.2 x 3.2 m outer and 4.0 x 3.0 m inner rectangles
+  const size_t expected_cells = 84 * 64 - 80 * 60;
+  EXPECT_EQ(grid.OccupiedCount(), expected_cells);
 }
 
 TEST(GroundTruth, ReachableAreaIsTheInsideShrunkByTheRadius) {

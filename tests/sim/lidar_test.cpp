@@ -183,7 +183,8 @@ TEST(Lidar, IsExactAndMatchesBulletRaysOnRotatedBoxesAndCylinders) {
       }
       for (const Wall& w : world.walls) {
         const Eigen::Vector2d d = w.end_m - w.start_m;
-        const Shape rect{.type = ShapeType::kBox, .box_size_m = {d.norm(), w.thickness_m, 1.0}};
+        const Shape rect{.type = ShapeType::kBox,
+                         .box_size_m = {d.norm() + w.thickness_m, w.thickness_m, 1.0}};
         nearest = std::min(nearest, DistanceToOutline(hit, 0.5 * (w.start_m + w.end_m),
                                                       std::atan2(d.y(), d.x()), rect));
       }

@@ -78,10 +78,13 @@ class Rasterizer {
 
  private:
   void DrawTriangle(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
-                    const std::array<uint8_t, 3>& color, RgbdImage& image);
+                    uint32_t color);
 
   CameraIntrinsics intrinsics_;
-  std::vector<float> inverse_depth_;  // 1/z per pixel, 0 where nothing is drawn
+  // Per pixel: 1/z (0 where nothing is drawn) and the winning colour packed as 0x00BBGGRR;
+  // expanded into the image once at the end, so the inner loop stores two words per pixel.
+  std::vector<float> inverse_depth_;
+  std::vector<uint32_t> color_;
   std::vector<Eigen::Vector3f> vertices_C_;
   RasterStats stats_;
 };
