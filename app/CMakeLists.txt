@@ -4,6 +4,7 @@
 add_executable(asl
   cli/main.cpp
   cli/cli.cpp
+  cli/cmd_bench_sim.cpp
 )
 target_include_directories(asl PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(asl PRIVATE asl::common asl::sim asl::mapping Threads::Threads)

@@ -168,10 +168,15 @@ RobotBodies BuildRobotBodies(const RobotModel& robot, const RobotFrameNames& nam
     // cost 2.6% of the yaw rate (measured at v 0.1 m/s, omega pi/4 rad/s).
     // The wheel link's own collision geometry matters only for its radius (RobotModel).
     auto* sphere = store.Make<btSphereShape>(static_cast<btScalar>(robot.wheel_radius_m));
-    auto* contact = store.Make<btCompoundShape>(/*enableDynamicAabbTree=*/false);
-    contact->addChildShape(
-        btTransform(btQuaternion::getIdentity(), ToBullet(Eigen::Vector3d(-wheel.p_Fcm))), sphere);
-    wheel.shape = contact;
+    if (wheel.p_Fcm.norm() < 1e-9) {
+      wheel.shape = sphere;  // the usual case: the wheel's centre of mass on its axle
+    } else {
+      auto* contact = store.Make<btCompoundShape>(/*enableDynamicAabbTree=*/false);
+      contact->addChildShape(
+          btTransform(btQuaternion::getIdentity(), ToBullet(Eigen::Vector3d(-wheel.p_Fcm))),
+          sphere);
+      wheel.shape = contact;
+    }
     ThrowUnless(wheel.mass_kg > 0.0 && wheel.shape != nullptr,
                 "robot '" + robot.name + "': wheel '" + joint.child_link +
                     "' needs mass and collision geometry");

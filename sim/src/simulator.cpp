@@ -193,14 +193,24 @@ struct Model {
   ShapeStore store;
   std::vector<WorldPiece> pieces;
   RobotBodies bodies;
-  btStaticPlaneShape* floor_shape = nullptr;
+  /// The floor: a slab whose top is z = 0, covering the bounds with 5 m to spare. Not an
+  /// infinite plane: the plane's unbounded AABB would make Bullet test every child of the
+  /// robot's compound (plates, Kinect...) against it each substep; a slab's AABB culls them.
+  btBoxShape* floor_shape = nullptr;
+  btTransform floor_pose;
 
   Model(const WorldSpec& world_in, const RobotModel& robot_in, const SimulatorOptions& options_in)
       : world(world_in), robot(robot_in), options(options_in) {
     substeps = ValidateOptions(options);
     pieces = BuildWorldPieces(world, store);
     bodies = BuildRobotBodies(robot, RobotFrameNames{}, store);
-    floor_shape = store.Make<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(0));
+    const Eigen::Vector2d centre = 0.5 * (world.bounds.min_m + world.bounds.max_m);
+    const Eigen::Vector2d half =
+        0.5 * (world.bounds.max_m - world.bounds.min_m) + Eigen::Vector2d::Constant(5.0);
+    floor_shape = store.Make<btBoxShape>(ToBullet(Eigen::Vector3d(half.x(), half.y(), 0.5)));
+    floor_shape->setMargin(internal::kShapeMargin);
+    floor_pose = btTransform(btQuaternion::getIdentity(),
+                             ToBullet(Eigen::Vector3d(centre.x(), centre.y(), -0.5)));
   }
 
   Pose2 PieceObstaclePose(int obstacle, double time_s, const std::vector<double>& offsets) const {
@@ -299,6 +309,7 @@ struct WheeledWorld {
     // Floor, walls, obstacles.
     auto floor = std::make_unique<btCollisionObject>();
     floor->setCollisionShape(model.floor_shape);
+    floor->setWorldTransform(model.floor_pose);
     floor->setFriction(kFloorFriction);
     Tag(*floor, BodyKind::kFloor, -1);
     world.addCollisionObject(floor.get(), btBroadphaseProxy::StaticFilter,

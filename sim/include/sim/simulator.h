@@ -157,15 +157,17 @@ struct State {
 /// Determinism: after Reset(seed) (or SetState(s)), the same commands give a bit-identical
 /// trajectory, on the same machine and build. The wheeled model rebuilds its Bullet world on
 /// Reset and SetState so no contact cache from before survives: a run continued without
-/// SetState and the same run restored by SetState agree to Bullet's contact warm-starting
-/// (micrometres); the planar model has no such cache and they agree exactly.
+/// SetState and the same run restored by SetState differ by Bullet's contact warm-starting
+/// only (about a millimetre after 2 s of driving); the planar model has no such cache and
+/// they agree exactly.
 ///
-/// Planar model and its cost: the fused body is a kinematic Bullet object posed each substep by
-/// the exact diff-drive arc; each substep asks Bullet for its contacts (contactTest) only when
-/// the swept disc of the robot over the whole control step comes within contact distance of an
-/// obstacle's bounding box, which is an exact test for "no contact", so the check stays exact
-/// while open-space steps cost almost nothing. On contact the robot stays at its last
-/// collision-free pose of that substep (it stops at the obstacle).
+/// Planar model and its cost: the fused body is a Bullet collision object posed each physics
+/// substep on the exact diff-drive arc (no dynamics). Bullet is asked for its contacts in a
+/// substep only when, over the whole control step, the disc the robot can sweep comes near a
+/// wall's footprint or an obstacle's bounding disc (grown by how far it moves in the step).
+/// That culling is conservative, so the per-substep contact check stays exact, while steps in
+/// open space cost almost nothing. On contact the robot stays at its last collision-free pose
+/// (it stops at the obstacle) and the step reports the collision.
 class Simulator {
  public:
   /// Builds the world and the robot, then Reset(options.seed).
