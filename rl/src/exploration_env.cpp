@@ -107,7 +107,7 @@ StepResult ExplorationEnv::Step(const Action& action, Observation& obs) {
                                           physics.collision, spinning);
   result.reward = reward.reward;
   result.collision = physics.collision;
-  result.terminated = physics.collision;
+  result.terminated = physics.collision && options_.end_episode_on_collision;
   result.info.simple_rotation = reward.kind == RewardCase::kSpin;
   result.truncated = !result.terminated && steps_in_episode_ >= options_.max_steps;
   counters_.collisions += physics.collision ? 1 : 0;

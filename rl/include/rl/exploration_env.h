@@ -25,7 +25,10 @@ struct ExplorationEnvOptions {
   bool use_depth = false;      ///< RGB-D (4 channels; depth / max_depth_m, invalid = 0) or RGB (3)
   bool include_state = false;  ///< a state vector (last v, ω), each scaled to [-1, 1]
   int max_steps = 500;         ///< MAX_T: an episode is truncated after this many steps
-  RewardOptions reward;        ///< eq. (2); reward.alpha is set to the control period
+  /// Training ends an episode on a collision (terminated). Active SLAM keeps going instead:
+  /// the robot stays where it stopped and the policy may turn away (the step still pays r_c).
+  bool end_episode_on_collision = true;
+  RewardOptions reward;  ///< eq. (2); reward.alpha is set to the control period
   /// Continuous actions: v = v_center + v_half_range · clip(a₀), ω = omega_scale · clip(a₁),
   /// clip to [-1, 1]. The defaults map [-1, 1]² onto the paper's v ∈ [0.1, 0.5], |ω| ≤ π/3.
   double v_center_mps = 0.3;

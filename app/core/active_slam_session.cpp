@@ -1,0 +1,225 @@
+#include "app/core/active_slam_session.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/assert.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "mapping/map_io.h"
+#include "mapping/metrics.h"
+
+namespace asl::app {
+namespace {
+
+mapping::Pose2 ToMapping(const sim::Pose2& pose) { return {pose.x, pose.y, pose.theta}; }
+
+mapping::LaserScan ToMapping(const sim::LaserScan& scan) {
+  mapping::LaserScan out;
+  out.time_s = scan.time_s;
+  out.ranges_m = scan.ranges_m;
+  out.angle_min_rad = scan.angle_min_rad;
+  out.angle_increment_rad = scan.angle_increment_rad;
+  out.range_min_m = scan.range_min_m;
+  out.range_max_m = scan.range_max_m;
+  return out;
+}
+
+// The lidar's pose in the robot frame, as the SLAM wants it (planar).
+mapping::Pose2 PlanarMount(const Eigen::Isometry3d& X_BL) {
+  const Eigen::Vector3d x_axis = X_BL.linear().col(0);
+  return {X_BL.translation().x(), X_BL.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
+}
+
+}  // namespace
+
+ActiveSlamSession::ActiveSlamSession(const sim::WorldSpec& world, const sim::RobotModel& robot,
+                                     std::unique_ptr<rl::Policy> policy,
+                                     const ActiveSlamOptions& options)
+    : options_(options), policy_(std::move(policy)), action_rng_(options.seed ^ 0xa5a5a5a5ULL) {
+  ThrowUnless(options_.max_time_s > 0.0, "active SLAM options: max_time_s must be > 0");
+  ThrowUnless(options_.coverage_check_period_s > 0.0 && options_.coverage_patience_s > 0.0,
+              "active SLAM options: coverage_check_period_s and coverage_patience_s must be > 0");
+
+  // a session is one long run: no episode ends, no time limit of its own besides max_time_s
+  options_.env.end_episode_on_collision = false;
+  options_.env.max_steps = std::numeric_limits<int>::max();
+  options_.env.simulator.seed = options_.seed;
+  options_.env.camera.seed = options_.seed;
+  options_.lidar.seed = options_.seed + 1;
+  options_.slam.seed = options_.seed + 2;
+  env_ = std::make_unique<rl::ExplorationEnv>(world, robot, options_.env);
+  if (policy_ != nullptr && !(policy_->env_spec() == env_->observation_spec())) {
+    const rl::ObservationSpec want = policy_->env_spec();
+    throw InputError("the policy expects " + std::to_string(want.channels) + "x" +
+                     std::to_string(want.height) + "x" + std::to_string(want.width) +
+                     " images with " + std::to_string(want.state_size) +
+                     " state values; set the camera, depth and state options to match how it "
+                     "was trained");
+  }
+  lidar_ = std::make_unique<sim::Lidar>(world, robot, options_.lidar);
+  options_.slam.X_RL = PlanarMount(lidar_->X_BL());
+  options_.slam.max_range_m = options_.lidar.max_range_m;
+  options_.slam.max_urange_m = std::min(options_.slam.max_urange_m, options_.lidar.max_range_m);
+  options_.slam.matcher.max_urange_m = options_.slam.max_urange_m;
+  slam_ = std::make_unique<mapping::GMapping>(options_.slam);
+
+  observation_.Resize(env_->observation_spec());
+  env_->Reset(options_.seed, observation_);
+  if (policy_ != nullptr) policy_->Reset();
+
+  sim::GroundTruthOptions truth_options;
+  truth_options.resolution_m = options_.slam.delta_m;
+  truth_options.scan_height_m = lidar_->height_m();
+  truth_options.robot_radius_m = robot.footprint_radius_m;
+  const sim::Pose2 spawn = env_->simulator().robot_pose();
+  truth_options.spawn_m = Eigen::Vector2d(spawn.x, spawn.y);
+  truth_ = sim::ComputeGroundTruth(world, truth_options);
+  reference_free_ = ReferenceFreeSpace(truth_);
+  next_coverage_check_s_ = options_.coverage_check_period_s;
+}
+
+ActiveSlamSession::~ActiveSlamSession() = default;
+
+ActiveSlamStep ActiveSlamSession::Step() {
+  ASL_DEMAND(policy_ != nullptr);
+  const rl::Action action =
+      policy_->Act(observation_, options_.stochastic ? &action_rng_ : nullptr);
+  return Advance(action);
+}
+
+ActiveSlamStep ActiveSlamSession::Step(const sim::VelocityCommand& command) {
+  // the inverse of the env's action mapping, so the env applies exactly this command
+  const rl::ExplorationEnvOptions& o = env_->options();
+  rl::Action action;
+  action.continuous = {
+      static_cast<float>((command.v_mps - o.v_center_mps) / std::max(o.v_half_range_mps, 1e-9)),
+      static_cast<float>(command.omega_radps / std::max(o.omega_scale_radps, 1e-9))};
+  return Advance(action);
+}
+
+ActiveSlamStep ActiveSlamSession::Advance(const rl::Action& action) {
+  const rl::StepResult result = env_->Step(action, observation_);
+  const sim::Simulator& simulator = env_->simulator();
+
+  ActiveSlamStep step;
+  step.time_s = simulator.time_s();
+  step.X_WR = simulator.robot_pose();
+  step.odometry = simulator.odometry_pose();
+  step.command = {result.info.v_mps, result.info.omega_radps};
+  step.collision = result.collision;
+  if (result.collision && !was_colliding_) ++collisions_;
+  was_colliding_ = result.collision;
+
+  // the lidar sees the world as it is now; the SLAM gets the scan with the noisy odometry
+  lidar_->Scan(step.X_WR, simulator.obstacle_poses(), step.time_s, scan_);
+  const mapping::Odometry odometry{.time_s = step.time_s, .X_OR = ToMapping(step.odometry)};
+  step.scan_processed = slam_->ProcessScan(ToMapping(scan_), odometry);
+  true_poses_at_scans_.push_back(step.X_WR);
+  scan_times_s_.push_back(step.time_s);
+  steps_.push_back(step);
+  CheckStop();
+  return step;
+}
+
+void ActiveSlamSession::CheckStop() {
+  const double now = env_->simulator().time_s();
+  if (now >= next_coverage_check_s_) {
+    next_coverage_check_s_ += options_.coverage_check_period_s;
+    coverage_history_.emplace_back(now, Score().coverage);
+    // coverage now against coverage `patience` ago
+    const auto& [time_now, coverage_now] = coverage_history_.back();
+    for (auto it = coverage_history_.rbegin(); it != coverage_history_.rend(); ++it) {
+      if (time_now - it->first >= options_.coverage_patience_s - 1e-9) {
+        if (coverage_now - it->second < options_.min_coverage_gain) {
+          std::ostringstream reason;
+          reason << "coverage stopped growing (" << 100.0 * coverage_now << "% at " << time_now
+                 << " s)";
+          stop_reason_ = reason.str();
+        }
+        break;
+      }
+    }
+  }
+  if (stop_reason_.empty() && now >= options_.max_time_s - 1e-9) {
+    stop_reason_ = "time limit reached";
+  }
+}
+
+mapping::MapSnapshot ActiveSlamSession::Map() const { return slam_->Snapshot(); }
+
+MapScore ActiveSlamSession::Score() const {
+  return ScoreMap(mapping::ToTrinaryMap(slam_->Snapshot()), truth_, reference_free_);
+}
+
+nlohmann::json ActiveSlamSession::Metrics() const {
+  const MapScore score = Score();
+  std::vector<mapping::Pose2> estimate = slam_->BestTrajectory();
+  std::vector<mapping::Pose2> reference;
+  for (const sim::Pose2& pose : true_poses_at_scans_) reference.push_back(ToMapping(pose));
+  const size_t n = std::min(estimate.size(), reference.size());
+  estimate.resize(n);
+  reference.resize(n);
+  double speed_sum = 0.0, distance = 0.0;
+  for (size_t i = 0; i < steps_.size(); ++i) {
+    speed_sum += steps_[i].command.v_mps;
+    if (i > 0) {
+      distance += std::hypot(steps_[i].X_WR.x - steps_[i - 1].X_WR.x,
+                             steps_[i].X_WR.y - steps_[i - 1].X_WR.y);
+    }
+  }
+  const double ate = n >= 2 ? mapping::AbsoluteTrajectoryErrorRmse(estimate, reference) : 0.0;
+  const double odom_ate = [&] {
+    if (steps_.size() < 2) return 0.0;
+    std::vector<mapping::Pose2> odom, truth;
+    for (const ActiveSlamStep& s : steps_) {
+      odom.push_back(ToMapping(s.odometry));
+      truth.push_back(ToMapping(s.X_WR));
+    }
+    return mapping::AbsoluteTrajectoryErrorRmse(odom, truth);
+  }();
+  return {
+      {"simulated_s", steps_.empty() ? 0.0 : steps_.back().time_s},
+      {"steps", steps_.size()},
+      {"coverage", score.coverage},
+      {"explored_m2", score.explored_m2},
+      {"reachable_m2", score.reachable_m2},
+      {"map_iou", score.iou},
+      {"occupied_precision", score.occupied_precision},
+      {"occupied_recall", score.occupied_recall},
+      {"ate_rmse_m", ate},
+      {"odom_ate_rmse_m", odom_ate},
+      {"collisions", collisions_},
+      {"mean_speed", steps_.empty() ? 0.0 : speed_sum / steps_.size()},
+      {"distance_m", distance},
+      {"scans_processed", slam_->processed_scans()},
+      {"stop_reason", stop_reason_},
+  };
+}
+
+void ActiveSlamSession::WriteOutputs(const std::filesystem::path& folder) const {
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) {
+    throw InputError(folder.string() + ": cannot create the output folder: " + error.message());
+  }
+  const mapping::MapSnapshot snapshot = slam_->Snapshot();
+  const mapping::TrinaryMap map = mapping::ToTrinaryMap(snapshot);
+  mapping::WritePgmYaml(map, folder / "map");
+  std::vector<mapping::Pose2> truth;
+  for (const sim::Pose2& pose : true_poses_at_scans_) truth.push_back(ToMapping(pose));
+  mapping::WriteMapPng(map, slam_->BestTrajectory(), folder / "map.png", truth);
+  mapping::WriteTrajectoryCsv(slam_->BestTrajectory(), scan_times_s_,
+                              folder / "trajectory_estimated.csv");
+  mapping::WriteTrajectoryCsv(truth, scan_times_s_, folder / "trajectory_true.csv");
+  std::ostringstream velocities;
+  velocities << "time_s,v_mps,omega_radps,collision\n";
+  for (const ActiveSlamStep& step : steps_) {
+    velocities << step.time_s << ',' << step.command.v_mps << ',' << step.command.omega_radps << ','
+               << (step.collision ? 1 : 0) << '\n';
+  }
+  WriteFileAtomically(folder / "velocities.csv", velocities.str());
+  WriteFileAtomically(folder / "metrics.json", Metrics().dump(2) + "\n");
+}
+
+}  // namespace asl::app
