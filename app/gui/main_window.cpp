@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -277,7 +278,12 @@ void MainWindow::CreatePanels() {
   palette_ = new PalettePanel(scene_, tool_actions_, snap_action_);
   AddPanel("palette", "Palette", palette_, Qt::LeftDockWidgetArea);
   properties_ = new PropertiesPanel(document_, scene_);
-  AddPanel("properties", "Properties", properties_, Qt::RightDockWidgetArea);
+  // scrolls rather than forcing the window taller than the screen
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(properties_);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  AddPanel("properties", "Properties", scroll, Qt::RightDockWidgetArea);
   history_ = new QUndoView(document_->undo_stack());
   history_->setEmptyLabel(QStringLiteral("<opened>"));
   AddPanel("history", "History", history_, Qt::RightDockWidgetArea);
@@ -586,7 +592,6 @@ void MainWindow::UpdateTitle() {
           : QStringLiteral(" (%1)").arg(QFileInfo(document_->file_path()).fileName());
   setWindowTitle(QStringLiteral("%1%2%3 — Active SLAM Studio")
                      .arg(document_->DisplayName(), document_->IsModified() ? "*" : "", file));
-  setWindowModified(document_->IsModified());
 }
 
 void MainWindow::UpdateEditActions() {

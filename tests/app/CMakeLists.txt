@@ -15,3 +15,11 @@ endfunction()
 
 asl_add_qt_test(world_document_test)
 asl_add_qt_test(world_editor_test)
+asl_add_qt_test(main_window_test)
+
+# app/core (no Qt): the Active SLAM session and map scoring, as GoogleTest.
+if(ASL_BUILD_RL)
+  asl_add_test(app_core_test
+    SOURCES map_scoring_test.cpp active_slam_session_test.cpp
+    LIBS asl::app_core)
+endif()

@@ -1,0 +1,87 @@
+#include "app/core/active_slam_session.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "mapping/map_io.h"
+#include "sim/world_io.h"
+
+namespace asl::app {
+namespace {
+
+const std::filesystem::path kSimpleWorld =
+    std::filesystem::path(ASL_SOURCE_DIR) / "assets/worlds/simple.json";
+
+// Steers towards `target` (m): turn in place-ish when the heading is off, else drive.
+sim::VelocityCommand Steer(const sim::Pose2& pose, const Eigen::Vector2d& target) {
+  const double heading = std::atan2(target.y() - pose.y, target.x() - pose.x);
+  const double error = std::remainder(heading - pose.theta, 2.0 * M_PI);
+  const double omega = std::clamp(2.0 * error, -M_PI / 3.0, M_PI / 3.0);
+  return {std::abs(error) < 0.3 ? 0.3 : 0.1, omega};
+}
+
+// The scripted loop of the mapping issue: teleop around simple.json's free middle twice, then
+// the map must match the ground truth (IoU >= 0.8) and the SLAM trajectory the true one
+// (ATE <= 0.05 m).
+TEST(ActiveSlamSessionTest, AScriptedLoopInTheSimpleWorldMapsItAccurately) {
+  sim::WorldSpec world = sim::LoadWorld(kSimpleWorld);
+  world.robot_start.pose = sim::Pose2{-2.5, -1.0, 0.0};
+  const sim::RobotModel robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
+  ActiveSlamOptions options;
+  options.max_time_s = 1000.0;
+  options.coverage_patience_s = 1000.0;
+  options.seed = 7;
+  ActiveSlamSession session(world, robot, nullptr, options);
+
+  const std::vector<Eigen::Vector2d> loop = {{1.8, -1.0}, {1.8, 1.2}, {-2.5, 1.2}, {-2.5, -1.0}};
+  size_t next = 0;
+  int laps = 0, steps = 0;
+  while (laps < 2 && steps < 2000) {
+    const sim::Pose2 pose = session.env().simulator().robot_pose();
+    if (std::hypot(loop[next].x() - pose.x, loop[next].y() - pose.y) < 0.15) {
+      next = (next + 1) % loop.size();
+      laps += next == 0 ? 1 : 0;
+    }
+    const ActiveSlamStep step = session.Step(Steer(pose, loop[next]));
+    ASSERT_FALSE(step.collision) << "at t = " << step.time_s;
+    ++steps;
+  }
+  ASSERT_EQ(laps, 2) << "the scripted loop did not finish";
+  const nlohmann::json metrics = session.Metrics();
+  EXPECT_GE(metrics["map_iou"].get<double>(), 0.8) << metrics.dump();
+  EXPECT_LE(metrics["ate_rmse_m"].get<double>(), 0.05) << metrics.dump();
+  EXPECT_GE(metrics["coverage"].get<double>(), 0.9) << metrics.dump();
+  EXPECT_EQ(metrics["collisions"].get<int>(), 0);
+
+  // the files it writes load back
+  const auto folder = std::filesystem::temp_directory_path() / "asl_active_slam_test";
+  std::filesystem::remove_all(folder);
+  session.WriteOutputs(folder);
+  const mapping::TrinaryMap map = mapping::ReadPgmYaml(folder / "map.yaml");
+  EXPECT_GT(map.width, 100);
+  for (const char* file : {"map.png", "trajectory_estimated.csv", "trajectory_true.csv",
+                           "velocities.csv", "metrics.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(folder / file)) << file;
+  }
+  std::filesystem::remove_all(folder);
+}
+
+TEST(ActiveSlamSessionTest, StopsAtTheTimeLimit) {
+  const sim::WorldSpec world = sim::LoadWorld(kSimpleWorld);
+  const sim::RobotModel robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
+  ActiveSlamOptions options;
+  options.max_time_s = 3.0;
+  ActiveSlamSession session(world, robot, nullptr, options);
+  int steps = 0;
+  while (!session.done() && steps < 100) {
+    session.Step(sim::VelocityCommand{0.1, 0.5});
+    ++steps;
+  }
+  EXPECT_EQ(steps, 15);  // 3 s of 0.2 s control steps
+  EXPECT_EQ(session.stop_reason(), "time limit reached");
+}
+
+}  // namespace
+}  // namespace asl::app
