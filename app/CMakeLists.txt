@@ -4,6 +4,8 @@
 add_executable(asl
   cli/main.cpp
   cli/cli.cpp
+  cli/cmd_bench_render.cpp
+  cli/cmd_render.cpp
   cli/cmd_bench_sim.cpp
 )
 target_include_directories(asl PRIVATE ${PROJECT_SOURCE_DIR})
