@@ -283,10 +283,14 @@ void MainWindow::CreatePanels() {
   scroll->setWidget(properties_);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
-  AddPanel("properties", "Properties", scroll, Qt::RightDockWidgetArea);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(properties_->sizeHint().width() + 16);
+  QDockWidget* properties = AddPanel("properties", "Properties", scroll, Qt::RightDockWidgetArea);
   history_ = new QUndoView(document_->undo_stack());
   history_->setEmptyLabel(QStringLiteral("<opened>"));
-  AddPanel("history", "History", history_, Qt::RightDockWidgetArea);
+  QDockWidget* history = AddPanel("history", "History", history_, Qt::RightDockWidgetArea);
+  // the properties get most of the height; the history a few lines
+  resizeDocks({properties, history}, {560, 140}, Qt::Vertical);
 }
 
 QDockWidget* MainWindow::AddPanel(const QString& id, const QString& title, QWidget* widget,
