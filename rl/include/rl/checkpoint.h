@@ -1,0 +1,66 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "rl/network.h"
+#include "rl/options.h"
+
+/// @file
+/// Checkpoint files (torch-free). One file holds the network weights, the optimiser state, the
+/// full TrainerOptions, the observation layout, the RNG states and the progress of a run.
+///
+/// Format: a text line "ASL-RL-CHECKPOINT 1", a line "<header bytes> <payload bytes>
+/// <header crc32> <payload crc32>", a JSON header (options, progress, rng, tensor index) and a
+/// payload of little-endian float32 tensor data. Written atomically (temp file + rename), so a
+/// crash never leaves a half-written checkpoint; the CRC-32s catch a damaged file.
+
+namespace asl::rl {
+
+/// A named float tensor, row-major.
+struct NamedTensor {
+  std::string name;            ///< e.g. "net.conv1.weight", "adam.m.net.conv1.weight"
+  std::vector<int64_t> shape;  ///< dimensions
+  std::vector<float> values;   ///< product(shape) entries
+};
+
+/// How far a run got (at the last completed update).
+struct TrainingProgress {
+  int64_t updates = 0;     ///< completed PPO updates
+  int64_t env_steps = 0;   ///< environment steps summed over envs
+  int64_t episodes = 0;    ///< finished episodes
+  double elapsed_s = 0.0;  ///< wall-clock training time so far
+};
+
+/// The whole content of a checkpoint file.
+struct Checkpoint {
+  TrainerOptions options;
+  NetworkInput input;    ///< what the network was built for (after frame stacking)
+  int env_channels = 3;  ///< channels of one Env frame (input.channels / frame_stack)
+  TrainingProgress progress;
+  std::string trainer_rng;            ///< std::mt19937_64 state as text (operator<<)
+  std::vector<std::string> env_rngs;  ///< one per env, the episode-seed generators
+  std::vector<NamedTensor> tensors;   ///< "net.*" weights and "adam.*" optimiser state
+};
+
+/// Writes `checkpoint` atomically to `path`.
+/// @throws InputError naming the path when the folder is missing or not writable.
+void SaveCheckpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
+
+/// Reads a checkpoint.
+/// @throws InputError "<path>: ..." when the file is missing, not a checkpoint, truncated,
+/// fails its checksum, or its header is malformed.
+Checkpoint LoadCheckpoint(const std::filesystem::path& path);
+
+/// What a transfer copied: tensors of the target network whose name and shape matched a tensor
+/// of the source checkpoint were copied, all others kept their fresh initialisation.
+struct TransferReport {
+  int copied = 0;   ///< tensors copied from the source
+  int skipped = 0;  ///< target tensors left as initialised
+  std::vector<std::string> copied_names;
+  std::vector<std::string> skipped_names;  ///< with the reason, e.g. "net.actor.0.weight (shape)"
+};
+
+}  // namespace asl::rl

@@ -1,0 +1,121 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+/// @file
+/// Every tunable of training, as aggregates with in-class defaults (the defaults are the
+/// project's "default config"). Validated once by `Validate()` (the Trainer calls it), and
+/// stored in checkpoints as JSON (`ToJson` / `TrainerOptionsFromJson`, strict: unknown keys are
+/// errors).
+
+namespace asl::rl {
+
+/// Which network. Names as on the command line: "rppo", "ppo", "conv".
+enum class Algo {
+  kRppo,  ///< conv trunk with a depthwise-separable 3×3 conv, relational block(s), actor/critic
+  kPpo,   ///< the same without the relational block (conv features flattened)
+  kConv,  ///< RPPO with a conventional 3×3 64→64 conv instead of the separable one
+};
+
+/// How the entities leaving the relational block become one feature vector.
+enum class EntityReduction {
+  kFlatten,   ///< concatenate all entities (keeps *where* each one is; the default)
+  kMaxPool,   ///< element-wise max over entities (position only through the (x, y) features)
+  kMeanPool,  ///< element-wise mean over entities
+};
+
+/// "rppo" / "ppo" / "conv". @throws InputError listing the valid names.
+Algo ParseAlgo(const std::string& name);
+std::string ToString(Algo algo);
+/// "flatten" / "max_pool" / "mean_pool". @throws InputError listing the valid names.
+EntityReduction ParseEntityReduction(const std::string& name);
+std::string ToString(EntityReduction reduction);
+
+/// The actor-critic network. Parameter and FLOP counts per layer: `DescribeNetwork`.
+struct NetworkOptions {
+  Algo algo = Algo::kRppo;
+  int conv1_channels = 32;          ///< 8×8 stride-4 conv
+  int conv2_channels = 64;          ///< 4×4 stride-2 conv
+  int conv3_channels = 64;          ///< the 3×3 (separable or conventional) conv, padding 1
+  int relational_blocks = 1;        ///< stacked relational blocks (rppo, conv); usually 1-2
+  int attention_heads = 2;          ///< heads of the multi-head dot-product attention
+  int key_size = 32;                ///< per-head size of Q, K and V
+  int relational_mlp_hidden = 128;  ///< hidden width of the block's two-layer ReLU MLP
+  EntityReduction reduction = EntityReduction::kFlatten;
+  std::vector<int> hidden_sizes = {400, 200};  ///< actor and critic MLPs (separate), ReLU
+  double initial_log_std = -0.5;  ///< state-independent log standard deviation of the Gaussian
+};
+
+/// What the network sees, on top of what the Env writes.
+struct ObservationOptions {
+  int frame_stack = 1;    ///< the last k frames concatenated along channels; 1: no stacking
+  bool use_state = true;  ///< feed the Env's state vector (if any) to the actor and critic
+};
+
+/// How a rollout of K = num_envs·rollout_length samples is turned into minibatches.
+enum class MinibatchSampling {
+  kWithReplacement,  ///< the paper's "data batch processing": shuffle, draw minibatches with
+                     ///< repetition (num_minibatches of minibatch_size, indices drawn i.i.d.)
+  kEpochs,           ///< the standard PPO way: `epochs` passes over a fresh permutation
+};
+MinibatchSampling ParseMinibatchSampling(const std::string& name);  ///< "with_replacement"/"epochs"
+std::string ToString(MinibatchSampling sampling);
+
+/// PPO (the paper's Algorithm 1).
+struct PpoOptions {
+  int rollout_length = 128;  ///< steps per env per update (K = num_envs·rollout_length)
+  int minibatch_size = 256;  ///< samples per gradient step
+  MinibatchSampling sampling = MinibatchSampling::kWithReplacement;
+  int num_minibatches = 8;            ///< gradient steps per update (with_replacement)
+  int epochs = 2;                     ///< passes over the rollout per update (epochs)
+  double gamma = 0.99;                ///< discount
+  double gae_lambda = 0.95;           ///< GAE λ
+  double clip_epsilon = 0.2;          ///< ε of the clipped surrogate at the start of training
+  double clip_epsilon_final = 0.1;    ///< ε at the end (linear decay over total_steps)
+  double value_coef = 0.5;            ///< c₁, weight of the squared-error value loss
+  double entropy_coef = 0.005;        ///< c₂, weight of the entropy bonus
+  double learning_rate = 3e-4;        ///< Adam step size at the start
+  double learning_rate_final = 1e-4;  ///< at the end (linear decay over total_steps)
+  double adam_beta1 = 0.9;
+  double adam_beta2 = 0.999;
+  double adam_epsilon = 1e-5;
+  double max_grad_norm = 0.5;        ///< global gradient-norm clip; <= 0: no clipping
+  bool normalize_advantages = true;  ///< zero mean, unit std over the whole rollout
+};
+
+/// Fine-tuning from another run's checkpoint (transfer learning).
+struct TransferOptions {
+  std::string source_checkpoint;  ///< empty: train from scratch
+  int freeze_trunk_updates = 0;   ///< keep the convolutional trunk fixed for the first M updates
+};
+
+/// Everything a training run needs besides the environments.
+struct TrainerOptions {
+  uint64_t seed = 1;              ///< one seed reproduces the run (with 1 thread per role)
+  int64_t total_steps = 500'000;  ///< environment steps (summed over envs) to train for
+  int num_envs = 8;               ///< environments stepped together, one simulator each
+  int actor_threads = 2;          ///< threads stepping the envs (the calling thread is one of them)
+  int learner_threads = 2;        ///< torch threads during updates (actors are idle then)
+  int checkpoint_every_updates =
+      10;               ///< write run_dir/checkpoint.ckpt every N updates (and on stop)
+  std::string run_dir;  ///< folder for checkpoint and CSVs; empty: write nothing
+  bool resume = false;  ///< continue from run_dir/checkpoint.ckpt when it exists
+  NetworkOptions network;
+  ObservationOptions observation;
+  PpoOptions ppo;
+  TransferOptions transfer;
+};
+
+/// @throws InputError naming the first invalid field (e.g. "ppo.minibatch_size: must be > 0").
+void Validate(const TrainerOptions& options);
+
+nlohmann::json ToJson(const TrainerOptions& options);
+/// Strict inverse of ToJson: missing keys keep their defaults, unknown keys are errors.
+/// @throws InputError "<source>: <path>: ..." for a bad value or an unknown key.
+TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::string& source);
+
+}  // namespace asl::rl

@@ -1,0 +1,94 @@
+#pragma once
+
+// Private: the actor-critic network with its optimiser, behind a torch-free interface so that
+// only agent.cpp and network.cpp pay for including torch.
+
+#include <array>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rl/checkpoint.h"
+#include "rl/network.h"
+#include "rl/options.h"
+
+namespace asl::rl::internal {
+
+/// K samples of a rollout, as flat arrays (not owned; valid during Agent::Update).
+struct RolloutView {
+  int size = 0;                       ///< K
+  const float* images = nullptr;      ///< (K, C, H, W)
+  const float* states = nullptr;      ///< (K, S), or null when S = 0
+  const float* actions = nullptr;     ///< (K, 2) unclipped samples
+  const float* log_probs = nullptr;   ///< (K) log π_old(a|s)
+  const float* advantages = nullptr;  ///< (K) GAE advantages (not normalised)
+  const float* returns = nullptr;     ///< (K) value targets
+  const float* values = nullptr;      ///< (K) V_old(s), for the explained variance
+};
+
+/// What changes from one update to the next.
+struct UpdateSchedule {
+  double clip_epsilon = 0.2;
+  double learning_rate = 3e-4;
+  bool freeze_trunk = false;  ///< leave the convolutional trunk untouched (transfer warm-up)
+};
+
+/// Averages over the gradient steps of one update.
+struct LearnerStats {
+  double policy_loss = 0.0;
+  double value_loss = 0.0;
+  double entropy = 0.0;
+  double approx_kl = 0.0;           ///< mean of (r − 1) − log r, r the probability ratio
+  double clip_fraction = 0.0;       ///< fraction of samples with |r − 1| > ε
+  double grad_norm = 0.0;           ///< before clipping
+  double explained_variance = 0.0;  ///< 1 − Var(R − V_old)/Var(R) over the rollout
+  int gradient_steps = 0;           ///< applied
+  int skipped_steps = 0;            ///< skipped because the loss or gradient was not finite
+  int64_t samples = 0;              ///< samples through forward + backward
+};
+
+class Agent {
+ public:
+  /// Builds and initialises (orthogonally, from `init_seed`) the network for `input`.
+  Agent(const NetworkOptions& network, const PpoOptions& ppo, const NetworkInput& input,
+        uint64_t init_seed);
+  ~Agent();
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
+
+  /// Batched inference without gradients: mean (B, 2) and value (B) into the outputs.
+  void Act(const float* images, const float* states, int batch, float* mean, float* value);
+
+  /// The state-independent log-std of the Gaussian.
+  std::array<float, 2> log_std() const;
+
+  /// One PPO update over `rollout` (minibatches drawn with `rng`).
+  LearnerStats Update(const RolloutView& rollout, const UpdateSchedule& schedule,
+                      std::mt19937_64& rng);
+
+  /// "net.*" parameters and, with `include_optimizer`, "adam.*" state.
+  std::vector<NamedTensor> ExportTensors(bool include_optimizer) const;
+
+  /// Loads every "net.*" (and, when present, "adam.*") tensor, demanding exact names and shapes.
+  /// @throws InputError "<source>: tensor '<name>' ..." on the first mismatch.
+  void ImportTensors(const std::vector<NamedTensor>& tensors, const std::string& source);
+
+  /// Copies the "net.*" tensors whose name and shape match; resets the optimiser.
+  TransferReport TransferFrom(const std::vector<NamedTensor>& tensors);
+
+  NetworkSummary Describe() const;
+  const NetworkInput& input() const;
+
+  /// Sets torch's intra-op thread count (process-wide).
+  static void SetThreads(int threads);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// GFLOP/s of an n×n float torch::mm on `threads` threads, timed for >= min_seconds.
+double MeasureMatmulGflops(int threads, int size, double min_seconds);
+
+}  // namespace asl::rl::internal

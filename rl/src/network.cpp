@@ -1,0 +1,331 @@
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "common/assert.h"
+#include "common/error.h"
+
+#include "network_modules.h"
+
+namespace asl::rl {
+namespace internal {
+namespace {
+
+int64_t Count(const torch::nn::Module& module, bool weights_only) {
+  int64_t count = 0;
+  for (const auto& item : module.named_parameters(/*recurse=*/true)) {
+    if (weights_only && item.key().find("weight") == std::string::npos) continue;
+    if (weights_only && module.name().find("LayerNorm") != std::string::npos) continue;
+    count += item.value().numel();
+  }
+  return count;
+}
+
+int ConvOut(int size, int kernel, int stride, int padding) {
+  return (size + 2 * padding - kernel) / stride + 1;
+}
+
+std::string Shape(std::initializer_list<int64_t> dims) {
+  std::string text;
+  for (int64_t d : dims) {
+    if (!text.empty()) text += "x";
+    text += std::to_string(d);
+  }
+  return text;
+}
+
+}  // namespace
+
+void OrthogonalInit(torch::Tensor weight, double gain, std::mt19937_64& rng) {
+  torch::NoGradGuard no_grad;
+  const int64_t rows = weight.size(0);
+  const int64_t cols = weight.numel() / rows;
+  // a Gaussian matrix from our generator, made orthogonal by QR with sign correction
+  std::normal_distribution<double> normal(0.0, 1.0);
+  auto flat = torch::empty({rows, cols}, torch::kDouble);
+  double* data = flat.data_ptr<double>();
+  for (int64_t i = 0; i < rows * cols; ++i) data[i] = normal(rng);
+  const bool wide = rows < cols;
+  if (wide) flat = flat.t().contiguous();
+  auto [q, r] = torch::linalg_qr(flat);
+  q = q * torch::sign(torch::diagonal(r)).unsqueeze(0);
+  if (wide) q = q.t();
+  weight.copy_((q * gain).reshape(weight.sizes()).to(weight.dtype()));
+}
+
+RelationalBlockImpl::RelationalBlockImpl(int entity_size, int heads_in, int key_size_in,
+                                         int mlp_hidden)
+    : heads(heads_in), key_size(key_size_in) {
+  const int projected = heads * key_size;
+  query = register_module(
+      "query", torch::nn::Linear(torch::nn::LinearOptions(entity_size, projected).bias(false)));
+  key = register_module(
+      "key", torch::nn::Linear(torch::nn::LinearOptions(entity_size, projected).bias(false)));
+  value = register_module(
+      "value", torch::nn::Linear(torch::nn::LinearOptions(entity_size, projected).bias(false)));
+  mlp1 = register_module("mlp1", torch::nn::Linear(projected, mlp_hidden));
+  mlp2 = register_module("mlp2", torch::nn::Linear(mlp_hidden, entity_size));
+  norm = register_module("norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({entity_size})));
+}
+
+torch::Tensor RelationalBlockImpl::forward(const torch::Tensor& x) {
+  const int64_t batch = x.size(0);
+  const int64_t entities = x.size(1);
+  // (B, N, h·d) -> (B, h, N, d)
+  auto split = [&](const torch::Tensor& t) {
+    return t.view({batch, entities, heads, key_size}).transpose(1, 2);
+  };
+  const torch::Tensor q = split(query(x));
+  const torch::Tensor k = split(key(x));
+  const torch::Tensor v = split(value(x));
+  // eq. (3): softmax(QKᵀ/√d)·V, per head
+  const torch::Tensor weights =
+      torch::softmax(torch::matmul(q, k.transpose(-2, -1)) / std::sqrt(double(key_size)), -1);
+  const torch::Tensor attended =
+      torch::matmul(weights, v).transpose(1, 2).reshape({batch, entities, heads * key_size});
+  const torch::Tensor update = mlp2(torch::relu(mlp1(attended)));
+  return norm(x + update);
+}
+
+void RelationalBlockImpl::Initialize(std::mt19937_64& rng) {
+  torch::NoGradGuard no_grad;
+  OrthogonalInit(query->weight, 1.0, rng);
+  OrthogonalInit(key->weight, 1.0, rng);
+  OrthogonalInit(value->weight, 1.0, rng);
+  OrthogonalInit(mlp1->weight, std::sqrt(2.0), rng);
+  OrthogonalInit(mlp2->weight, 1.0, rng);
+  mlp1->bias.zero_();
+  mlp2->bias.zero_();
+}
+
+ActorCriticImpl::ActorCriticImpl(const NetworkOptions& options_in, const NetworkInput& input_in)
+    : options(options_in), input(input_in) {
+  using torch::nn::Conv2dOptions;
+  conv1_h = ConvOut(input.height, 8, 4, 0);
+  conv1_w = ConvOut(input.width, 8, 4, 0);
+  conv2_h = ConvOut(conv1_h, 4, 2, 0);
+  conv2_w = ConvOut(conv1_w, 4, 2, 0);
+  if (conv1_h < 4 || conv1_w < 4 || conv2_h < 1 || conv2_w < 1) {
+    throw InputError("network: a " + std::to_string(input.width) + "x" +
+                     std::to_string(input.height) +
+                     " image is too small for the 8x8/4 and 4x4/2 convolutions (use at least "
+                     "28x28 pixels)");
+  }
+  const int c1 = options.conv1_channels, c2 = options.conv2_channels, c3 = options.conv3_channels;
+  conv1 =
+      register_module("conv1", torch::nn::Conv2d(Conv2dOptions(input.channels, c1, 8).stride(4)));
+  conv2 = register_module("conv2", torch::nn::Conv2d(Conv2dOptions(c1, c2, 4).stride(2)));
+  if (options.algo == Algo::kConv) {
+    conv3 = register_module("conv3", torch::nn::Conv2d(Conv2dOptions(c2, c3, 3).padding(1)));
+  } else {
+    conv3_depthwise = register_module(
+        "conv3_depthwise", torch::nn::Conv2d(Conv2dOptions(c2, c2, 3).padding(1).groups(c2)));
+    conv3_pointwise =
+        register_module("conv3_pointwise", torch::nn::Conv2d(Conv2dOptions(c2, c3, 1)));
+  }
+  const int entities = conv2_h * conv2_w;
+  const bool use_relational = options.algo != Algo::kPpo && options.relational_blocks > 0;
+  entity_size = use_relational ? c3 + 2 : c3;
+  relational = register_module("relational", torch::nn::ModuleList());
+  if (use_relational) {
+    for (int i = 0; i < options.relational_blocks; ++i) {
+      relational->push_back(RelationalBlock(entity_size, options.attention_heads, options.key_size,
+                                            options.relational_mlp_hidden));
+    }
+  }
+  const bool pooled = use_relational && options.reduction != EntityReduction::kFlatten;
+  feature_size = (pooled ? entity_size : entities * entity_size) + input.state_size;
+
+  // entity coordinates: x across the columns, y down the rows, both in [-1, 1]
+  coordinates = torch::zeros({entities, 2});
+  for (int y = 0; y < conv2_h; ++y) {
+    for (int x = 0; x < conv2_w; ++x) {
+      coordinates[y * conv2_w + x][0] = conv2_w > 1 ? -1.0 + 2.0 * x / (conv2_w - 1) : 0.0;
+      coordinates[y * conv2_w + x][1] = conv2_h > 1 ? -1.0 + 2.0 * y / (conv2_h - 1) : 0.0;
+    }
+  }
+  coordinates = register_buffer("coordinates", coordinates);
+
+  auto make_head = [&](int outputs) {
+    torch::nn::Sequential head;
+    int width = feature_size;
+    for (int hidden : options.hidden_sizes) {
+      head->push_back(torch::nn::Linear(width, hidden));
+      head->push_back(torch::nn::ReLU());
+      width = hidden;
+    }
+    head->push_back(torch::nn::Linear(width, outputs));
+    return head;
+  };
+  actor = register_module("actor", make_head(2));
+  critic = register_module("critic", make_head(1));
+  log_std = register_parameter("log_std", torch::full({2}, options.initial_log_std));
+}
+
+ActorCriticImpl::Output ActorCriticImpl::forward(const torch::Tensor& images,
+                                                 const torch::Tensor& states) {
+  torch::Tensor x = torch::relu(conv1(images));
+  x = torch::relu(conv2(x));
+  if (conv3) {
+    x = torch::relu(conv3(x));
+  } else {
+    x = torch::relu(conv3_depthwise(x));
+    x = torch::relu(conv3_pointwise(x));
+  }
+  const int64_t batch = x.size(0);
+  torch::Tensor features;
+  if (relational->size() > 0) {
+    // entities: (B, C, H, W) -> (B, H·W, C) with (x, y) appended
+    torch::Tensor entities = x.flatten(2).transpose(1, 2);
+    entities = torch::cat({entities, coordinates.unsqueeze(0).expand({batch, -1, -1})}, 2);
+    for (const auto& block : *relational) {
+      entities = block->as<RelationalBlock>()->forward(entities);
+    }
+    switch (options.reduction) {
+      case EntityReduction::kFlatten:
+        features = entities.flatten(1);
+        break;
+      case EntityReduction::kMaxPool:
+        features = std::get<0>(entities.max(1));
+        break;
+      case EntityReduction::kMeanPool:
+        features = entities.mean(1);
+        break;
+    }
+  } else {
+    features = x.flatten(1);
+  }
+  if (input.state_size > 0) features = torch::cat({features, states}, 1);
+  return {actor->forward(features), critic->forward(features).squeeze(1)};
+}
+
+void ActorCriticImpl::Initialize(std::mt19937_64& rng) {
+  torch::NoGradGuard no_grad;
+  const double relu_gain = std::sqrt(2.0);
+  auto init_conv = [&](torch::nn::Conv2d& conv) {
+    if (!conv) return;
+    OrthogonalInit(conv->weight, relu_gain, rng);
+    conv->bias.zero_();
+  };
+  init_conv(conv1);
+  init_conv(conv2);
+  init_conv(conv3);
+  init_conv(conv3_depthwise);
+  init_conv(conv3_pointwise);
+  for (const auto& block : *relational) block->as<RelationalBlock>()->Initialize(rng);
+  auto init_head = [&](torch::nn::Sequential& head, double output_gain) {
+    const size_t count = head->size();
+    for (size_t i = 0; i < count; ++i) {
+      auto* linear = head[i]->as<torch::nn::Linear>();
+      if (linear == nullptr) continue;
+      OrthogonalInit(linear->weight, i + 1 == count ? output_gain : relu_gain, rng);
+      linear->bias.zero_();
+    }
+  };
+  init_head(actor, 0.01);
+  init_head(critic, 1.0);
+  log_std.fill_(options.initial_log_std);
+}
+
+std::vector<torch::Tensor> ActorCriticImpl::TrunkParameters() const {
+  std::vector<torch::Tensor> trunk;
+  for (const auto& item : named_parameters()) {
+    if (item.key().rfind("conv", 0) == 0) trunk.push_back(item.value());
+  }
+  return trunk;
+}
+
+NetworkSummary ActorCriticImpl::Describe() const {
+  NetworkSummary summary;
+  const int64_t entities = static_cast<int64_t>(conv2_h) * conv2_w;
+  auto add = [&](std::string name, std::string output, const torch::nn::Module* module,
+                 int64_t flops) {
+    LayerInfo row;
+    row.name = std::move(name);
+    row.output = std::move(output);
+    if (module != nullptr) {
+      row.weights = Count(*module, true);
+      row.parameters = Count(*module, false);
+    }
+    row.flops = flops;
+    summary.layers.push_back(row);
+  };
+  const int c1 = options.conv1_channels, c2 = options.conv2_channels, c3 = options.conv3_channels;
+  add("conv1", Shape({c1, conv1_h, conv1_w}), conv1.get(),
+      2LL * c1 * conv1_h * conv1_w * input.channels * 64);
+  add("conv2", Shape({c2, conv2_h, conv2_w}), conv2.get(), 2LL * c2 * entities * c1 * 16);
+  if (conv3) {
+    add("conv3", Shape({c3, conv2_h, conv2_w}), conv3.get(), 2LL * c3 * entities * c2 * 9);
+  } else {
+    add("conv3_depthwise", Shape({c2, conv2_h, conv2_w}), conv3_depthwise.get(),
+        2LL * c2 * entities * 9);
+    add("conv3_pointwise", Shape({c3, conv2_h, conv2_w}), conv3_pointwise.get(),
+        2LL * c3 * entities * c2);
+  }
+  torch::nn::ModuleList blocks = relational;  // a non-const handle to the same modules
+  for (size_t b = 0; b < blocks->size(); ++b) {
+    const auto* block = blocks[b]->as<RelationalBlock>();
+    const std::string prefix = "relational." + std::to_string(b) + ".";
+    const int64_t projected = static_cast<int64_t>(block->heads) * block->key_size;
+    const int64_t hidden = options.relational_mlp_hidden;
+    const std::string entity_shape = Shape({entities, entity_size});
+    add(prefix + "query", Shape({entities, projected}), block->query.get(),
+        2 * entities * entity_size * projected);
+    add(prefix + "key", Shape({entities, projected}), block->key.get(),
+        2 * entities * entity_size * projected);
+    add(prefix + "value", Shape({entities, projected}), block->value.get(),
+        2 * entities * entity_size * projected);
+    add(prefix + "attention", Shape({entities, projected}), nullptr,
+        2 * 2 * block->heads * entities * entities * block->key_size);
+    add(prefix + "mlp1", Shape({entities, hidden}), block->mlp1.get(),
+        2 * entities * projected * hidden);
+    add(prefix + "mlp2", entity_shape, block->mlp2.get(), 2 * entities * hidden * entity_size);
+    add(prefix + "norm", entity_shape, block->norm.get(), 0);
+  }
+  auto add_head = [&](const std::string& prefix, torch::nn::Sequential head) {
+    for (size_t i = 0; i < head->size(); ++i) {
+      const auto* linear = head[i]->as<torch::nn::Linear>();
+      if (linear == nullptr) continue;
+      const int64_t in = linear->options.in_features(), out = linear->options.out_features();
+      add(prefix + "." + std::to_string(i), Shape({out}), linear, 2 * in * out);
+    }
+  };
+  add_head("actor", actor);
+  add_head("critic", critic);
+  add("log_std", "2", nullptr, 0);
+  summary.layers.back().parameters = log_std.numel();
+  for (const LayerInfo& row : summary.layers) {
+    summary.parameters += row.parameters;
+    summary.flops += row.flops;
+  }
+  summary.entities = static_cast<int>(entities);
+  summary.feature_size = feature_size;
+  return summary;
+}
+
+}  // namespace internal
+
+NetworkSummary DescribeNetwork(const NetworkOptions& options, const NetworkInput& input) {
+  internal::ActorCritic network(options, input);
+  return network->Describe();
+}
+
+std::string FormatLayerTable(const NetworkSummary& summary) {
+  std::ostringstream out;
+  char line[200];
+  std::snprintf(line, sizeof line, "%-26s %-12s %12s %12s %14s\n", "layer", "output", "weights",
+                "parameters", "FLOPs/sample");
+  out << line;
+  for (const LayerInfo& row : summary.layers) {
+    std::snprintf(line, sizeof line, "%-26s %-12s %12lld %12lld %14lld\n", row.name.c_str(),
+                  row.output.c_str(), static_cast<long long>(row.weights),
+                  static_cast<long long>(row.parameters), static_cast<long long>(row.flops));
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "%-26s %-12s %12s %12lld %14lld\n", "total", "", "",
+                static_cast<long long>(summary.parameters), static_cast<long long>(summary.flops));
+  out << line;
+  return out.str();
+}
+
+}  // namespace asl::rl

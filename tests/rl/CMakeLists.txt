@@ -1,0 +1,27 @@
+# rl tests. rl_test is torch-free (public API and rl/src/agent.h); rl_torch_test includes the
+# private torch modules (network gradient check, PPO loss), so it is the one slow TU pair.
+find_package(Torch REQUIRED)
+
+asl_add_test(rl_test
+  SOURCES
+    ppo_math_test.cpp
+    options_test.cpp
+    checkpoint_test.cpp
+    transfer_test.cpp
+    trainer_test.cpp
+  LIBS asl::rl)
+target_include_directories(rl_test PRIVATE ${PROJECT_SOURCE_DIR}/rl/src)
+
+asl_add_test(rl_torch_test
+  SOURCES
+    network_test.cpp
+    ppo_loss_test.cpp
+  LIBS asl::rl ${TORCH_LIBRARIES})
+target_include_directories(rl_torch_test PRIVATE ${PROJECT_SOURCE_DIR}/rl/src)
+
+# The exploration task: reward eq. (2), the spin detector, the env over the simulator.
+asl_add_test(exploration_test
+  SOURCES
+    exploration_reward_test.cpp
+    exploration_env_test.cpp
+  LIBS asl::rl)

@@ -1,0 +1,233 @@
+#include "rl/trainer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/atomic_file.h"
+#include "rl/policy.h"
+#include "rl/synthetic_env.h"
+
+namespace asl::rl {
+namespace {
+
+std::filesystem::path TempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("asl_rl_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+BrightTargetOptions SmallTask() {
+  return {.channels = 3, .height = 36, .width = 48, .state_size = 2, .max_steps = 20};
+}
+
+EnvFactory Factory(BrightTargetOptions task = SmallTask()) {
+  return [task](int) { return std::make_unique<BrightTargetEnv>(task); };
+}
+
+// A small, fast configuration: 8 envs × 32 steps per update, 1 thread per role.
+TrainerOptions SmallRun(int updates) {
+  TrainerOptions o;
+  o.seed = 5;
+  o.num_envs = 8;
+  o.actor_threads = 2;
+  o.learner_threads = 1;
+  o.ppo.rollout_length = 32;
+  o.ppo.minibatch_size = 64;
+  o.ppo.num_minibatches = 16;
+  o.ppo.learning_rate = 1e-3;
+  o.ppo.learning_rate_final = 1e-3;
+  // each step's reward depends on that step's action only: a short horizon keeps the
+  // advantages from being swamped by later steps' noise
+  o.ppo.gamma = 0.5;
+  o.ppo.gae_lambda = 0.9;
+  o.network.hidden_sizes = {64, 64};
+  o.total_steps = static_cast<int64_t>(updates) * o.num_envs * o.ppo.rollout_length;
+  return o;
+}
+
+std::vector<std::string> Lines(const std::filesystem::path& path) {
+  std::istringstream in(ReadFile(path));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(TrainerTest, LearnsTheBrightTargetTask) {
+  // A policy that ignores the image earns at best 10 per 20-step episode (a = (1, 0)); steering
+  // at the bar earns up to 20. The trained policy's mean action must pass 15, which needs the
+  // image, and the training returns must rise.
+  const auto dir = TempDir("learn");
+  TrainerOptions o = SmallRun(30);
+  o.run_dir = dir.string();
+  std::vector<double> returns;
+  std::vector<UpdateStats> updates;
+  Trainer trainer(
+      o, Factory(),
+      {.on_episode = [&](const EpisodeStats& e) { returns.push_back(e.episode_return); },
+       .on_update = [&](const UpdateStats& u) { updates.push_back(u); }});
+  const RunSummary summary = trainer.Run();
+  ASSERT_EQ(summary.progress.updates, 30);
+  ASSERT_GT(returns.size(), 100u);
+  auto mean_of = [&](size_t begin, size_t end) {
+    double sum = 0;
+    for (size_t i = begin; i < end; ++i) sum += returns[i];
+    return sum / double(end - begin);
+  };
+  const double first = mean_of(0, 40);
+  const double last = mean_of(returns.size() - 40, returns.size());
+  EXPECT_LT(first, 5.0);
+  EXPECT_GT(last, first + 7.0);
+  EXPECT_EQ(summary.skipped_steps, 0);
+  for (const UpdateStats& u : updates) {
+    EXPECT_TRUE(std::isfinite(u.policy_loss) && std::isfinite(u.value_loss));
+  }
+  EXPECT_LT(updates.back().clip_epsilon, updates.front().clip_epsilon);
+
+  // evaluate the checkpoint with mean actions on fresh episodes
+  const std::unique_ptr<Policy> policy = Policy::Load(dir / Trainer::kCheckpointFile);
+  BrightTargetEnv env(SmallTask());
+  Observation obs;
+  obs.Resize(env.observation_spec());
+  double total = 0.0, steering_error = 0.0;
+  int steps = 0;
+  const int episodes = 20;
+  for (int episode = 0; episode < episodes; ++episode) {
+    env.Reset(1000 + episode, obs);
+    policy->Reset();
+    for (bool done = false; !done;) {
+      const double target = env.target_x();
+      const Action action = policy->Act(obs);
+      steering_error += std::abs(std::clamp<double>(action.continuous[1], -1, 1) - target);
+      ++steps;
+      const StepResult r = env.Step(action, obs);
+      total += r.reward;
+      done = r.terminated || r.truncated;
+    }
+  }
+  EXPECT_GT(total / episodes, 15.0) << "training returns " << first << " -> " << last;
+  EXPECT_LT(steering_error / steps, 0.25);
+}
+
+TEST(TrainerTest, SameSeedSameRun) {
+  auto run = [](uint64_t seed) {
+    TrainerOptions o = SmallRun(2);
+    o.seed = seed;
+    std::vector<double> trace;
+    Trainer trainer(
+        o, Factory(),
+        {.on_episode = [&](const EpisodeStats& e) { trace.push_back(e.episode_return); },
+         .on_update =
+             [&](const UpdateStats& u) {
+               trace.push_back(u.policy_loss);
+               trace.push_back(u.value_loss);
+             }});
+    trainer.Run();
+    return trace;
+  };
+  const std::vector<double> a = run(3), b = run(3), c = run(4);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(TrainerTest, StopThenResumeContinuesTheCurveWithoutDuplicates) {
+  const auto dir = TempDir("resume");
+  TrainerOptions o = SmallRun(100);
+  o.run_dir = dir.string();
+  o.checkpoint_every_updates = 1;
+  {
+    Trainer* self = nullptr;
+    Trainer trainer(o, Factory(), {.on_episode = {}, .on_update = [&](const UpdateStats& u) {
+                                     if (u.update == 2) self->RequestStop();
+                                   }});
+    self = &trainer;
+    const RunSummary summary = trainer.Run();
+    EXPECT_TRUE(summary.stopped);
+    EXPECT_EQ(summary.progress.updates, 2);
+  }
+  EXPECT_EQ(LoadCheckpoint(dir / Trainer::kCheckpointFile).progress.updates, 2);
+  // a crashed run may have written rows after its last checkpoint: they must be dropped
+  {
+    std::ofstream updates(dir / Trainer::kUpdatesFile, std::ios::app);
+    updates << "3,999,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n";
+  }
+  o.resume = true;
+  o.total_steps = SmallRun(4).total_steps;
+  Trainer resumed(o, Factory());
+  EXPECT_TRUE(resumed.resumed());
+  EXPECT_EQ(resumed.progress().updates, 2);
+  const RunSummary summary = resumed.Run();
+  EXPECT_FALSE(summary.stopped);
+  EXPECT_EQ(summary.progress.updates, 4);
+
+  const std::vector<std::string> updates = Lines(dir / Trainer::kUpdatesFile);
+  ASSERT_EQ(updates.size(), 5u);  // header + updates 1..4
+  for (int i = 1; i <= 4; ++i)
+    EXPECT_EQ(updates[i].substr(0, updates[i].find(',')), std::to_string(i));
+  const std::vector<std::string> episodes = Lines(dir / Trainer::kEpisodesFile);
+  ASSERT_GT(episodes.size(), 2u);
+  for (size_t i = 1; i < episodes.size(); ++i) {
+    EXPECT_EQ(episodes[i].substr(0, episodes[i].find(',')), std::to_string(i - 1))
+        << "episode rows must be numbered without gaps or duplicates";
+  }
+}
+
+TEST(TrainerTest, StartAndStopOnAThreadWritesACheckpoint) {
+  const auto dir = TempDir("start_stop");
+  TrainerOptions o = SmallRun(1000);
+  o.run_dir = dir.string();
+  Trainer trainer(o, Factory());
+  trainer.Start();
+  trainer.Pause();
+  EXPECT_TRUE(trainer.paused());
+  trainer.Continue();
+  const RunSummary summary = trainer.Stop();
+  EXPECT_TRUE(summary.stopped);
+  const Checkpoint c = LoadCheckpoint(dir / Trainer::kCheckpointFile);
+  EXPECT_EQ(c.progress.updates, summary.progress.updates);
+  EXPECT_LT(c.progress.updates, 1000);
+}
+
+TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
+  const auto source_dir = TempDir("transfer_source");
+  TrainerOptions source = SmallRun(1);
+  source.run_dir = source_dir.string();
+  Trainer(source, Factory()).Run();
+  const auto source_file = source_dir / Trainer::kCheckpointFile;
+
+  const auto target_dir = TempDir("transfer_target");
+  TrainerOptions target = SmallRun(2);
+  target.seed = 11;
+  target.run_dir = target_dir.string();
+  target.transfer.source_checkpoint = source_file.string();
+  target.transfer.freeze_trunk_updates = 2;
+  std::vector<bool> frozen;
+  Trainer trainer(target,
+                  Factory(BrightTargetOptions{
+                      .channels = 3, .height = 36, .width = 48, .state_size = 2, .max_steps = 30}),
+                  {.on_episode = {},
+                   .on_update = [&](const UpdateStats& u) { frozen.push_back(u.trunk_frozen); }});
+  EXPECT_EQ(trainer.transfer_report().skipped, 0);
+  EXPECT_GT(trainer.transfer_report().copied, 10);
+  trainer.Run();
+  EXPECT_EQ(frozen, (std::vector<bool>{true, true}));
+
+  std::map<std::string, std::vector<float>> before, after;
+  for (const NamedTensor& t : LoadCheckpoint(source_file).tensors) before[t.name] = t.values;
+  for (const NamedTensor& t : LoadCheckpoint(target_dir / Trainer::kCheckpointFile).tensors) {
+    after[t.name] = t.values;
+  }
+  EXPECT_EQ(after.at("net.conv1.weight"), before.at("net.conv1.weight"));
+  EXPECT_EQ(after.at("net.conv3_pointwise.bias"), before.at("net.conv3_pointwise.bias"));
+  EXPECT_NE(after.at("net.actor.0.weight"), before.at("net.actor.0.weight"));
+}
+
+}  // namespace
+}  // namespace asl::rl
