@@ -4,6 +4,7 @@
 add_executable(asl
   cli/main.cpp
   cli/cli.cpp
+  cli/cmd_slam_eval.cpp
   cli/cmd_bench_render.cpp
   cli/cmd_render.cpp
   cli/cmd_bench_sim.cpp

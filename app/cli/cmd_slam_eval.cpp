@@ -1,0 +1,85 @@
+// asl slam-eval: runs the GMapping-style SLAM on a CARMEN log with seeded odometry noise and
+// scores it against the log's reference poses (mapping/slam_eval.h does the work).
+#include <cstdio>
+#include <string>
+
+#include "app/cli/cli.h"
+#include "mapping/slam_eval.h"
+
+namespace {
+
+int RunSlamEvalCommand(asl::cli::Arguments& args) {
+  asl::mapping::SlamEvalOptions options;
+  options.log_path = args.String("--log", "a CARMEN log, plain or .gz");
+  const std::string noise = args.Choice("--noise", {"default", "none", "strong"}, "default");
+  options.noise = asl::mapping::ParseOdometryNoise(noise);
+  const long long seed = args.Integer("--seed", 1);
+  const long long particles = args.Integer("--particles", options.slam.particles);
+  const long long max_scans = args.Integer("--max-scans", 0);
+  options.slam.proposal_samples = int(args.Integer("--proposal-samples", 0));
+  if (auto out = args.Optional("--out")) options.out_dir = *out;
+  if (auto noisy = args.Optional("--write-noisy-log")) options.noisy_log_path = *noisy;
+  options.map_name = args.String("--map-name", "map", "stem of the map files in --out");
+  const bool json = args.Switch("--json");
+  args.Finish();
+  asl::ThrowUnless(seed >= 0, "asl slam-eval: --seed must be >= 0");
+  asl::ThrowUnless(particles >= 1 && particles <= 10000,
+                   "asl slam-eval: --particles must be in [1, 10000]");
+  asl::ThrowUnless(max_scans >= 0, "asl slam-eval: --max-scans must be >= 0 (0: all)");
+  options.seed = uint64_t(seed);
+  options.slam.particles = int(particles);
+  options.max_scans = int(max_scans);
+
+  asl::cli::ProgressBar progress("slam-eval", 1.0);
+  options.progress = [&](int done, int total) { progress.Update(double(done) / total); };
+  const asl::mapping::SlamEvalResult r = asl::mapping::RunSlamEval(options);
+  progress.Finish();
+
+  if (json) {
+    asl::cli::PrintJson({{"log", options.log_path.string()},
+                         {"noise", noise},
+                         {"seed", seed},
+                         {"particles", particles},
+                         {"scans", r.scans},
+                         {"processed_scans", r.processed_scans},
+                         {"resamplings", r.resamplings},
+                         {"ate_rmse_m", r.ate_rmse_m},
+                         {"odom_ate_rmse_m", r.odom_ate_rmse_m},
+                         {"rpe_1m_m", r.rpe_1m_m},
+                         {"rpe_5m_m", r.rpe_5m_m},
+                         {"odom_rpe_1m_m", r.odom_rpe_1m_m},
+                         {"odom_rpe_5m_m", r.odom_rpe_5m_m},
+                         {"ms_per_scan", r.ms_per_scan},
+                         {"processing_s", r.processing_s},
+                         {"log_duration_s", r.log_duration_s},
+                         {"realtime_factor", r.realtime_factor},
+                         {"peak_rss_mb", r.peak_rss_mb},
+                         {"peak_map_mb", r.peak_map_mb},
+                         {"files", r.files_written}});
+  } else {
+    std::printf("%s: %d scans (%d processed, %d resamplings)\n", options.log_path.c_str(), r.scans,
+                r.processed_scans, r.resamplings);
+    std::printf("ATE RMSE  slam %.3f m   odometry %.3f m\n", r.ate_rmse_m, r.odom_ate_rmse_m);
+    std::printf("RPE 1 m   slam %.3f m   odometry %.3f m\n", r.rpe_1m_m, r.odom_rpe_1m_m);
+    std::printf("RPE 5 m   slam %.3f m   odometry %.3f m\n", r.rpe_5m_m, r.odom_rpe_5m_m);
+    std::printf("%.2f ms/scan, %.1fx real time, peak RSS %.1f MiB (maps %.1f MiB)\n", r.ms_per_scan,
+                r.realtime_factor, r.peak_rss_mb, r.peak_map_mb);
+    for (const std::string& file : r.files_written) std::printf("wrote %s\n", file.c_str());
+  }
+  return 0;
+}
+
+const bool registered = asl::cli::RegisterCommand({
+    .name = "slam-eval",
+    .summary = "run the SLAM on a CARMEN log with seeded odometry noise and score it",
+    .usage = "asl slam-eval --log L [--noise default|none|strong] [--seed S] [--particles N]\n"
+             "              [--max-scans N] [--proposal-samples K] [--out DIR] [--map-name NAME]\n"
+             "              [--write-noisy-log F] [--json]\n"
+             "  The log's scan poses are the reference; odometry is made from their increments\n"
+             "  with seeded noise (docs/slam.md). Prints ATE/RPE of SLAM and odometry, ms per\n"
+             "  scan, real-time factor and peak memory; --out writes <name>.pgm/.yaml/.png and\n"
+             "  <name>_trajectory.csv.",
+    .run = RunSlamEvalCommand,
+});
+
+}  // namespace
