@@ -1,9 +1,10 @@
 #include "app/core/active_slam_session.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+
+#include <gtest/gtest.h>
 
 #include "mapping/map_io.h"
 #include "sim/world_io.h"
@@ -50,6 +51,7 @@ TEST(ActiveSlamSessionTest, AScriptedLoopInTheSimpleWorldMapsItAccurately) {
   }
   ASSERT_EQ(laps, 2) << "the scripted loop did not finish";
   const nlohmann::json metrics = session.Metrics();
+  std::printf("%s\n", metrics.dump().c_str());
   EXPECT_GE(metrics["map_iou"].get<double>(), 0.8) << metrics.dump();
   EXPECT_LE(metrics["ate_rmse_m"].get<double>(), 0.05) << metrics.dump();
   EXPECT_GE(metrics["coverage"].get<double>(), 0.9) << metrics.dump();
