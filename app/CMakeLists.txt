@@ -1,18 +1,36 @@
 # app/: the only Qt code. core/ (sessions and jobs, no widgets), gui/ (widgets), cli/ (asl).
 
+# app/core: the Active SLAM session and map scoring (glue between sim, rl and mapping).
+if(ASL_BUILD_RL)
+  add_library(app_core STATIC
+    core/map_scoring.cpp
+    core/active_slam_session.cpp
+  )
+  add_library(asl::app_core ALIAS app_core)
+  target_include_directories(app_core PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(app_core PUBLIC asl::sim asl::mapping asl::rl)
+  asl_set_warnings(app_core)
+endif()
+
 # The asl command line tool. Each command is one cmd_*.cpp that registers itself.
 add_executable(asl
   cli/main.cpp
   cli/cli.cpp
-  cli/cmd_slam_eval.cpp
-  cli/cmd_bench_render.cpp
   cli/cmd_render.cpp
+  cli/cmd_bench_render.cpp
+  cli/cmd_slam_eval.cpp
   cli/cmd_bench_sim.cpp
 )
 target_include_directories(asl PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(asl PRIVATE asl::common asl::sim asl::mapping Threads::Threads)
 if(ASL_BUILD_RL)
-  target_link_libraries(asl PRIVATE asl::rl)
+  target_sources(asl PRIVATE
+    cli/exploration_flags.cpp
+    cli/cmd_train.cpp
+    cli/cmd_eval.cpp
+    cli/cmd_explore.cpp
+  )
+  target_link_libraries(asl PRIVATE asl::rl asl::app_core)
   target_compile_definitions(asl PRIVATE ASL_HAVE_RL=1)
 endif()
 asl_set_warnings(asl)
