@@ -66,4 +66,9 @@ qt_add_executable(asl-studio
   main.cpp
 )
 target_link_libraries(asl-studio PRIVATE asl::gui)
+# the bundled worlds: simple.json is opened when no world is given, complex.json is shown in
+# the screenshots
+target_compile_definitions(asl-studio PRIVATE ASL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# beside the asl command: build/<preset>/app/asl-studio
+set_target_properties(asl-studio PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/app")
 asl_set_warnings(asl-studio)

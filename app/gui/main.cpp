@@ -1,9 +1,10 @@
 // asl-studio: the desktop application of Active SLAM Studio.
 //
-//   asl-studio [world.json]                       edit a world
+//   asl-studio [world.json]                       edit a world (default: the bundled simple world)
 //   asl-studio --screenshots DIR [--world FILE]   write screenshots offscreen and exit
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <cstdio>
 #include <cstring>
@@ -16,12 +17,14 @@
 
 namespace {
 
-// Screenshots need no display: pick the offscreen platform before Qt starts, unless the
-// caller chose one.
+// Screenshots, --help and --version need no display: pick the offscreen platform before Qt
+// starts, unless the caller chose one.
 void UseOffscreenForScreenshots(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--screenshots") == 0 ||
-        std::strncmp(argv[i], "--screenshots=", 14) == 0) {
+    const char* arg = argv[i];
+    if (std::strcmp(arg, "--screenshots") == 0 || std::strncmp(arg, "--screenshots=", 14) == 0 ||
+        std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0 ||
+        std::strcmp(arg, "--version") == 0 || std::strcmp(arg, "-v") == 0) {
       if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
       return;
     }
@@ -46,8 +49,8 @@ int main(int argc, char** argv) {
       "screenshots", "Write screenshots of the main window and each panel into <dir>, then exit.",
       "dir");
   const QCommandLineOption world_option(
-      "world", "World shown in the screenshots (default: assets/worlds/complex.json).", "file",
-      "assets/worlds/complex.json");
+      "world", "World shown in the screenshots (default: the bundled complex world).", "file",
+      QStringLiteral(ASL_ASSETS_DIR "/worlds/complex.json"));
   parser.addOption(screenshots_option);
   parser.addOption(world_option);
   parser.addPositionalArgument("world", "World file to open.", "[world.json]");
@@ -76,6 +79,11 @@ int main(int argc, char** argv) {
   asl::app::MainWindow window;
   window.show();
   const QStringList files = parser.positionalArguments();
-  if (!files.isEmpty()) window.OpenWorld(files.front());
+  if (!files.isEmpty()) {
+    window.OpenWorld(files.front());
+  } else if (const QString bundled = QStringLiteral(ASL_ASSETS_DIR "/worlds/simple.json");
+             QFileInfo::exists(bundled)) {
+    window.OpenWorld(bundled);
+  }
   return QApplication::exec();
 }

@@ -8,6 +8,7 @@
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -20,6 +21,7 @@
 #include "app/gui/screenshots.h"
 #include "app/gui/world_document.h"
 #include "app/gui/world_scene.h"
+#include "app/gui/world_view.h"
 #include "common/error.h"
 
 #include "test_support.h"
@@ -45,6 +47,7 @@ class MainWindowTest : public QObject {
   void aboutListsVersions();
   void menusHaveShortcuts();
   void propertiesPanelEditsAreUndoable();
+  void typingInAFieldDoesNotTriggerToolKeys();
   void actionsMenuIsCreatedOnDemand();
   void screenshotsOfWindowAndEachPanel();
 
@@ -359,6 +362,30 @@ void MainWindowTest::propertiesPanelEditsAreUndoable() {
   file.Load(WorldPath("complex"));
   QVERIFY(window->document()->spec() == file.spec());
   QCOMPARE(size_x->value(), 0.4);  // the panel follows undo
+}
+
+void MainWindowTest::typingInAFieldDoesNotTriggerToolKeys() {
+  auto window = MakeWindow();
+  window->show();
+  window->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window.get()));
+  QVERIFY(window->OpenWorld(WorldPath("simple")));
+  window->scene()->SelectRefs({{ItemKind::kObstacle, 0}});
+  auto* name = window->properties_panel()->findChild<QLineEdit*>("obstacle_name");
+  QVERIFY(name != nullptr);
+  name->setFocus();
+  name->selectAll();
+  // "c", "b", "w", "x" are tool keys in the editor, Delete deletes there; here they are text
+  QTest::keyClicks(name, "cwbx");
+  QTest::keyClick(name, Qt::Key_Backspace);
+  QTest::keyClick(name, Qt::Key_Return);
+  QCOMPARE(window->scene()->tool(), EditorTool::kSelect);
+  QCOMPARE(window->document()->spec().obstacles.size(), size_t{4});
+  QCOMPARE(window->document()->spec().obstacles[0].name, std::string("cwb"));
+  // the same keys in the editor switch tools
+  window->view()->setFocus();
+  QTest::keyClick(window->view(), Qt::Key_W);
+  QCOMPARE(window->scene()->tool(), EditorTool::kWall);
 }
 
 void MainWindowTest::actionsMenuIsCreatedOnDemand() {
