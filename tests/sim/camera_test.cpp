@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "sim/rasterizer.h"
 #include "sim/render_scene.h"
+#include "sim/robot_model.h"
 
 #include "bullet_reference.h"
 
@@ -385,6 +386,42 @@ TEST(KinectCamera, RejectsBadOptions) {
   RobotModel robot = BoxyRobot();
   EXPECT_THAT([&] { KinectCamera(robot, {}, RobotFrameNames{.camera_link = "nope"}); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("nope")));
+}
+
+}  // namespace
+}  // namespace asl::sim
+
+namespace asl::sim {
+namespace {
+
+TEST(KinectCamera, TurtlebotCameraSitsAtItsOpticalFrameAndNeverSeesTheRobot) {
+  const RobotModel robot = LoadRobotModel(DefaultTurtlebotUrdf());
+  KinectCamera camera(robot, KinectOptions{.width = 320, .height = 240});
+  // base_link 0.0102 m up, camera_rgb_frame at (-0.087, -0.0125, 0.287) from it
+  EXPECT_TRUE(camera.X_BC().translation().isApprox(Eigen::Vector3d(-0.087, -0.0125, 0.2972), 1e-9));
+  EXPECT_TRUE(camera.X_BC().linear().col(2).isApprox(Eigen::Vector3d::UnitX(), 1e-9));   // z fwd
+  EXPECT_TRUE(camera.X_BC().linear().col(0).isApprox(-Eigen::Vector3d::UnitY(), 1e-9));  // x right
+  EXPECT_TRUE(camera.X_BC().linear().col(1).isApprox(-Eigen::Vector3d::UnitZ(), 1e-9));  // y down
+
+  WorldSpec world = EmptyWorld();
+  world.walls = {WallAhead(2.0)};
+  RenderScene with_robot(world, robot);
+  RenderScene without_robot(world);
+  Rasterizer rasterizer(camera.intrinsics());
+  for (const Pose2& pose : {Pose2{0, 0, 0}, Pose2{0.3, -0.2, 0.3}}) {
+    const Eigen::Isometry3d X_WB = ToIsometry(pose);
+    with_robot.SetRobotPose(X_WB);
+    const RgbdImage seen = camera.Capture(with_robot, X_WB);
+    EXPECT_EQ(seen.rgb, camera.Capture(without_robot, X_WB).rgb);
+    // drawn from the same optical frame, the robot's own parts (plate, lidar) would show
+    RgbdImage drawn;
+    rasterizer.Render(with_robot, X_WB * camera.X_BC(), {.draw_robot = true}, drawn);
+    RgbdImage bare;
+    rasterizer.Render(with_robot, X_WB * camera.X_BC(), {.draw_robot = false}, bare);
+    int differ = 0;
+    for (size_t i = 0; i < drawn.depth_m.size(); ++i) differ += drawn.depth_m[i] != bare.depth_m[i];
+    EXPECT_GT(differ, 100);
+  }
 }
 
 }  // namespace

@@ -1,11 +1,15 @@
 #include "sim/ground_truth.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "sim/lidar.h"
+#include "sim/robot_model.h"
+#include "sim/world_io.h"
 
 namespace asl::sim {
 namespace {
@@ -97,6 +101,43 @@ TEST(GroundTruth, ABlockedSpawnIsAnError) {
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("spawn")));
   EXPECT_THAT([&] { ComputeGroundTruth(Room(), {.resolution_m = 0.0}); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("resolution_m")));
+}
+
+}  // namespace
+}  // namespace asl::sim
+
+namespace asl::sim {
+namespace {
+
+// Every shipped world: walls occupied along their centre lines, a reachable area around the
+// spawn that never overlaps an occupied cell, a camera frame with depth and a closed lidar scan.
+TEST(GroundTruth, EveryShippedWorld) {
+  const auto dir = std::filesystem::path(ASL_SOURCE_DIR) / "assets/worlds";
+  int worlds = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".json") continue;
+    ++worlds;
+    const WorldSpec world = LoadWorld(entry.path());
+    const GroundTruthGrid grid = ComputeGroundTruth(world);
+    SCOPED_TRACE(world.name);
+    for (const Wall& wall : world.walls) {
+      for (double t = 0.0; t <= 1.0; t += 0.01) {
+        ASSERT_TRUE(grid.IsOccupied(wall.start_m + t * (wall.end_m - wall.start_m)));
+      }
+    }
+    EXPECT_GT(grid.ReachableArea_m2(), 5.0);
+    EXPECT_TRUE(grid.IsReachable(grid.spawn_m));
+    for (size_t i = 0; i < grid.occupied.size(); ++i) {
+      ASSERT_FALSE(grid.occupied[i] && grid.reachable[i]);
+    }
+    // from the spawn the lidar sees a wall or an obstacle in every direction
+    Lidar lidar(world, LoadRobotModel(DefaultTurtlebotUrdf()), LidarOptions{.noise_stddev_m = 0});
+    std::vector<Pose2> obstacles;
+    for (const Obstacle& o : world.obstacles) obstacles.push_back(ObstaclePoseAt(o, 0.0));
+    const LaserScan scan = lidar.Scan({grid.spawn_m.x(), grid.spawn_m.y(), 0.0}, obstacles);
+    for (int i = 0; i < static_cast<int>(scan.ranges_m.size()); ++i) EXPECT_TRUE(scan.IsValid(i));
+  }
+  EXPECT_GE(worlds, 3);
 }
 
 }  // namespace

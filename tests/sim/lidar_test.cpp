@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "sim/camera.h"
 #include "sim/render_scene.h"
+#include "sim/robot_model.h"
 
 #include "bullet_reference.h"
 
@@ -276,6 +277,22 @@ TEST(FakeLaser, BandOfDepthRowsBecomesAScan) {
   EXPECT_NEAR(close.Depth(80, 60), 0.35, 0.01);
   const LaserScan near = DepthImageToLaserScan(close, close_camera.intrinsics());
   for (int i = 0; i < 160; ++i) EXPECT_FALSE(near.IsValid(i));
+}
+
+}  // namespace
+}  // namespace asl::sim
+
+namespace asl::sim {
+namespace {
+
+TEST(Lidar, TurtlebotLidarSitsOnTheTopPlate) {
+  const RobotModel robot = LoadRobotModel(DefaultTurtlebotUrdf());
+  const WorldSpec world = Room(3.0, 2.0);
+  Lidar lidar(world, robot, LidarOptions{.noise_stddev_m = 0.0});
+  // base_link 0.0102 + top plate 0.3966 + 0.033
+  EXPECT_NEAR(lidar.height_m(), 0.4398, 1e-9);
+  const LaserScan scan = lidar.Scan({1.0, 0.5, M_PI / 2}, {});
+  EXPECT_NEAR(scan.ranges_m[180], 1.5, 1e-5);  // facing +y from y = 0.5 in a room to y = 2
 }
 
 }  // namespace

@@ -18,8 +18,10 @@ namespace asl::sim {
 
 /// How the ground truth is computed.
 struct GroundTruthOptions {
-  double resolution_m = 0.05;     ///< cell size (m); usually the SLAM map's, 0.05
-  double scan_height_m = 0.3;     ///< height of the cut that is "occupied" (m): the lidar's height
+  double resolution_m = 0.05;  ///< cell size (m); usually the SLAM map's, 0.05
+  /// Height of the cut that is "occupied" (m): the lidar's height, Lidar::height_m(); the
+  /// Turtlebot2's laser_link is 0.4398 m above the floor.
+  double scan_height_m = 0.44;
   double robot_radius_m = 0.178;  ///< for reachability (m); the Turtlebot2's footprint radius
   /// Obstacles lower than this still block the robot (m): the footprint is cut at several
   /// heights from 0.01 m up to it. Usually the robot's height, 0.45 m for a Turtlebot2.
