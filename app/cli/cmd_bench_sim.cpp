@@ -132,6 +132,11 @@ int RunBenchSimCommand(asl::cli::Arguments& args) {
          {"planar_steps_per_s", planar.steps_per_s()},
          {"wheeled_steps_per_s", wheeled.steps_per_s()},
          {"physics_only_steps_per_s", physics_only.steps_per_s()},
+         {"planar_steps_per_cpu_s", planar.steps_per_cpu_s()},
+         {"wheeled_steps_per_cpu_s", wheeled.steps_per_cpu_s()},
+         {"physics_only_steps_per_cpu_s", physics_only.steps_per_cpu_s()},
+         {"cpu_share", (planar.cpu_s + wheeled.cpu_s + physics_only.cpu_s) /
+                           (planar.elapsed_s + wheeled.elapsed_s + physics_only.elapsed_s)},
          {"planar_us_per_step", 1e6 / planar.steps_per_s()},
          {"wheeled_us_per_step", 1e6 / wheeled.steps_per_s()},
          {"physics_only_us_per_step", 1e6 / physics_only.steps_per_s()},

@@ -1,8 +1,11 @@
 #include "bullet_builder.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
+
+#include <Eigen/Eigenvalues>
 
 #include "common/assert.h"
 #include "common/error.h"
@@ -49,6 +52,36 @@ btConvexHullShape* MakeHull(const TriangleMesh& mesh, ShapeStore& store) {
   return hull;
 }
 
+// The principal axes of an inertia (columns, right-handed, each the one closest to the
+// reference axis of its index) and the principal moments.
+Eigen::Matrix3d PrincipalAxes(const Eigen::Matrix3d& inertia, Eigen::Vector3d& moments) {
+  Eigen::Matrix3d off_diagonal = inertia;
+  off_diagonal.diagonal().setZero();
+  const double scale = inertia.diagonal().cwiseAbs().maxCoeff();
+  if (scale <= 0.0 || off_diagonal.cwiseAbs().maxCoeff() <= 1e-12 * scale) {
+    moments = inertia.diagonal();
+    return Eigen::Matrix3d::Identity();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia);
+  const Eigen::Matrix3d& vectors = solver.eigenvectors();
+  Eigen::Matrix3d axes;
+  std::array<bool, 3> used{false, false, false};
+  for (int axis = 0; axis < 3; ++axis) {
+    int best = -1;
+    for (int j = 0; j < 3; ++j) {
+      if (!used[j] && (best < 0 || std::abs(vectors(axis, j)) > std::abs(vectors(axis, best)))) {
+        best = j;
+      }
+    }
+    used[best] = true;
+    axes.col(axis) = vectors(axis, best) < 0.0 ? Eigen::Vector3d(-vectors.col(best))
+                                               : Eigen::Vector3d(vectors.col(best));
+    moments(axis) = solver.eigenvalues()(best);
+  }
+  if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
+  return axes;
+}
+
 // Mass, centre of mass and inertia of a set of links posed by X_FL (link frame in the group's
 // reference frame F), about the centre of mass, in F's axes (parallel-axis theorem).
 void FuseInertia(const RobotModel& robot, const std::vector<int>& links,
@@ -72,6 +105,9 @@ void FuseInertia(const RobotModel& robot, const std::vector<int>& links,
         R * link.inertia_kgm2 * R.transpose() +
         link.mass_kg * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   }
+  body.X_FB = Eigen::Isometry3d::Identity();
+  body.X_FB.linear() = PrincipalAxes(body.inertia_kgm2, body.principal_inertia_kgm2);
+  body.X_FB.translation() = body.p_Fcm;
 }
 
 // A compound of the links' collision shapes, in the frame X_FB (the body frame in F).
@@ -151,8 +187,7 @@ RobotBodies BuildRobotBodies(const RobotModel& robot, const RobotFrameNames& nam
   // Base: reference frame = root; body frame = root axes at the base's centre of mass.
   const auto X_RL = [&](int index) { return robot.LinkPoseInRoot(robot.links[index].name); };
   FuseInertia(robot, bodies.base.links, X_RL, bodies.base);
-  bodies.base.shape = FuseShapes(robot, bodies.base.links, X_RL,
-                                 Eigen::Isometry3d(Eigen::Translation3d(bodies.base.p_Fcm)), store);
+  bodies.base.shape = FuseShapes(robot, bodies.base.links, X_RL, bodies.base.X_FB, store);
   ThrowUnless(bodies.base.mass_kg > 0.0 && bodies.base.shape != nullptr,
               "robot '" + robot.name + "': the base needs mass and collision geometry");
 
@@ -172,9 +207,7 @@ RobotBodies BuildRobotBodies(const RobotModel& robot, const RobotFrameNames& nam
       wheel.shape = sphere;  // the usual case: the wheel's centre of mass on its axle
     } else {
       auto* contact = store.Make<btCompoundShape>(/*enableDynamicAabbTree=*/false);
-      contact->addChildShape(
-          btTransform(btQuaternion::getIdentity(), ToBullet(Eigen::Vector3d(-wheel.p_Fcm))),
-          sphere);
+      contact->addChildShape(ToBullet(wheel.X_FB.inverse()), sphere);
       wheel.shape = contact;
     }
     ThrowUnless(wheel.mass_kg > 0.0 && wheel.shape != nullptr,

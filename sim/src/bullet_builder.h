@@ -53,12 +53,17 @@ btCollisionShape* MakeLinkShape(const LinkGeometry& geometry, ShapeStore& store)
 struct FusedBody {
   std::vector<int> links;  ///< indices into RobotModel::links
   double mass_kg = 0.0;
-  /// Centre of mass in the group's reference frame (the root for the base, the wheel link for a
-  /// wheel); the body frame is that frame translated to the centre of mass.
+  /// Centre of mass in the group's reference frame F (the root for the base, the wheel link
+  /// for a wheel).
   Eigen::Vector3d p_Fcm = Eigen::Vector3d::Zero();
-  /// Inertia about the centre of mass in the body frame (kg m^2); Bullet takes its diagonal.
+  /// Inertia about the centre of mass in F's axes (kg m^2).
   Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Zero();
-  /// Collision shapes in the body (centre-of-mass) frame; a compound, or null without any.
+  /// The body frame B in F: at the centre of mass, along the principal axes of inertia (the
+  /// ones closest to F's axes; F's own axes when the inertia is diagonal in them). Bullet's
+  /// bodies take a diagonal inertia, so nothing of the URDF's inertia is dropped.
+  Eigen::Isometry3d X_FB = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d principal_inertia_kgm2 = Eigen::Vector3d::Zero();  ///< diagonal, in B
+  /// Collision shapes in the body frame B; a compound, or null without any.
   btCollisionShape* shape = nullptr;
 };
 

@@ -1,6 +1,7 @@
 #include "sim/simulator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -15,11 +16,15 @@ namespace {
 
 using internal::BodyKind;
 using internal::FromBullet;
+using internal::FusedBody;
 using internal::ToBullet;
 
 constexpr double kGravity_mps2 = 9.81;
 constexpr btScalar kWallFriction = 0.5f;
 constexpr btScalar kFloorFriction = 1.0f;
+// The wheel-speed PI loop (wheeled model): integral gain and anti-windup limit.
+constexpr double kWheelIntegralGain_per_s = 20.0;
+constexpr double kWheelIntegralLimit_rad = 0.2;
 
 BodyKind KindOf(const btCollisionObject* object) {
   return static_cast<BodyKind>(object->getUserIndex());
@@ -342,23 +347,28 @@ struct WheeledWorld {
 
     // The robot: base and two wheels on revolute joints (see BuildRobotBodies).
     const RobotBodies& bodies = model.bodies;
-    const Eigen::Vector3d base_inertia = bodies.base.inertia_kgm2.diagonal();
+    const Eigen::Isometry3d& X_RB = bodies.base.X_FB;  // base body frame in the root
     multibody = std::make_unique<btMultiBody>(2, static_cast<btScalar>(bodies.base.mass_kg),
-                                              ToBullet(base_inertia), /*fixedBase=*/false,
-                                              /*canSleep=*/false);
+                                              ToBullet(bodies.base.principal_inertia_kgm2),
+                                              /*fixedBase=*/false, /*canSleep=*/false);
     for (int side = 0; side < 2; ++side) {
+      // Joint frame W (the wheel link), wheel body frame C; the joint turns about W's origin.
       const FusedBody& wheel = bodies.wheels[side];
       const RobotJoint& joint = model.robot.joints[bodies.wheel_joints[side]];
       const Eigen::Isometry3d X_RW = model.robot.LinkPoseInRoot(joint.child_link);
-      const Eigen::Quaterniond q_RW(X_RW.linear());
+      const Eigen::Isometry3d& X_WC = wheel.X_FB;
+      const Eigen::Matrix3d R_BC = X_RB.linear().transpose() * X_RW.linear() * X_WC.linear();
+      const Eigen::Quaterniond q_CB(R_BC.transpose());  // rotates parent (B) coords into C's
       multibody->setupRevolute(
-          side, static_cast<btScalar>(wheel.mass_kg),
-          ToBullet(Eigen::Vector3d(wheel.inertia_kgm2.diagonal())), /*parent=*/-1,
-          btQuaternion(static_cast<btScalar>(q_RW.x()), static_cast<btScalar>(q_RW.y()),
-                       static_cast<btScalar>(q_RW.z()), static_cast<btScalar>(q_RW.w()))
-              .inverse(),
-          ToBullet(joint.axis), ToBullet(Eigen::Vector3d(X_RW.translation() - bodies.base.p_Fcm)),
-          ToBullet(wheel.p_Fcm), /*disableParentCollision=*/true);
+          side, static_cast<btScalar>(wheel.mass_kg), ToBullet(wheel.principal_inertia_kgm2),
+          /*parent=*/-1,
+          btQuaternion(static_cast<btScalar>(q_CB.x()), static_cast<btScalar>(q_CB.y()),
+                       static_cast<btScalar>(q_CB.z()), static_cast<btScalar>(q_CB.w())),
+          ToBullet(Eigen::Vector3d(X_WC.linear().transpose() * joint.axis)),
+          ToBullet(Eigen::Vector3d(X_RB.linear().transpose() *
+                                   (X_RW.translation() - X_RB.translation()))),
+          ToBullet(Eigen::Vector3d(X_WC.linear().transpose() * X_WC.translation())),
+          /*disableParentCollision=*/true);
     }
     multibody->finalizeMultiDof();
     multibody->setLinearDamping(0);
@@ -466,6 +476,7 @@ struct Simulator::Impl {
   Pose2 odometry;
   double v_mps = 0.0;
   double omega_radps = 0.0;
+  std::array<double, 2> wheel_integral_rad{0.0, 0.0};  // the wheel-speed loop's state
   std::vector<double> offsets;
   std::mt19937_64 rng;
 
@@ -497,7 +508,7 @@ struct Simulator::Impl {
 
   Eigen::Isometry3d Pose3d() const {
     if (!is_wheeled()) return ToIsometry(X_WR);
-    return wheeled->BaseCmPose() * Eigen::Translation3d(-model.bodies.base.p_Fcm);
+    return wheeled->BaseCmPose() * model.bodies.base.X_FB.inverse();
   }
 
   // Is the robot's spawn disc (footprint + clearance) free of walls and obstacles, and of the
@@ -556,6 +567,7 @@ struct Simulator::Impl {
     substep_count = 0;
     v_mps = 0.0;
     omega_radps = 0.0;
+    wheel_integral_rad = {0.0, 0.0};
     std::fill(offsets.begin(), offsets.end(), 0.0);
     if (model.options.randomize_obstacle_phases) {
       for (size_t i = 0; i < offsets.size(); ++i) {
@@ -590,11 +602,9 @@ struct Simulator::Impl {
   State InitialWheeledState(const Pose2& spawn) const {
     State state;
     // Through Bullet's single precision, so the stored doubles are what Bullet holds.
-    const btTransform X_WBcm =
-        PlanarTransform(spawn, 0.0) *
-        btTransform(btQuaternion::getIdentity(), ToBullet(model.bodies.base.p_Fcm));
+    const btTransform X_WBcm = PlanarTransform(spawn, 0.0) * ToBullet(model.bodies.base.X_FB);
     state.p_WBcm = FromBullet(X_WBcm.getOrigin());
-    const btQuaternion q = btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(spawn.theta));
+    const btQuaternion q = X_WBcm.getRotation();
     state.q_WB = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
     return state;
   }
@@ -691,9 +701,16 @@ struct Simulator::Impl {
       omega_radps = Approach(omega_radps, omega_target, o.max_angular_accel_radps2, dt);
       const double wheel_speed_mps[2] = {v_mps - omega_radps * half_track,
                                          v_mps + omega_radps * half_track};
+      // The wheel-speed loop of the Kobuki's firmware, as a PI: Bullet's velocity motor alone
+      // ends a few tenths of a percent off its target (the solver's 10 iterations share the
+      // correction with the contacts), so the integral of the rate error trims its target.
       for (int side = 0; side < 2; ++side) {
-        wheeled->motors[side]->setVelocityTarget(
-            static_cast<btScalar>(wheel_speed_mps[side] / model.bodies.forward_per_rad[side]));
+        const double target_radps = wheel_speed_mps[side] / model.bodies.forward_per_rad[side];
+        const double error_radps = target_radps - wheeled->multibody->getJointVel(side);
+        wheel_integral_rad[side] = std::clamp(wheel_integral_rad[side] + error_radps * dt,
+                                              -kWheelIntegralLimit_rad, kWheelIntegralLimit_rad);
+        wheeled->motors[side]->setVelocityTarget(static_cast<btScalar>(
+            target_radps + kWheelIntegralGain_per_s * wheel_integral_rad[side]));
       }
       ++substep_count;
       wheeled->PoseMoving(model, time_s(), offsets);
@@ -746,6 +763,7 @@ struct Simulator::Impl {
         state.wheel_angle_rad[side] = mb.getJointPos(side);
         state.wheel_rate_radps[side] = mb.getJointVel(side);
       }
+      state.wheel_speed_integral_rad = wheel_integral_rad;
     }
     return state;
   }
@@ -768,6 +786,7 @@ struct Simulator::Impl {
     omega_radps = state.omega_radps;
     offsets = state.obstacle_time_offsets_s;
     rng = state.rng;
+    wheel_integral_rad = state.wheel_speed_integral_rad;
     query->PoseMoving(model, time_s(), offsets);
     if (is_wheeled()) {
       wheeled.reset();

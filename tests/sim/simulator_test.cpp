@@ -248,6 +248,11 @@ TEST_P(BothModels, SameSeedSameCommandsGiveABitIdenticalTrajectory) {
   };
   const DriveModel model = GetParam();
   const uint64_t serial = run(model, 11);
+  // The golden trajectory of this scene. If physics, the URDF or this scene changed on
+  // purpose, update the constant; otherwise determinism broke (x86-64, no FMA contraction).
+  const uint64_t golden =
+      model == DriveModel::kPlanar ? 15360219393436776008ull : 18418786301769996477ull;
+  EXPECT_EQ(serial, golden);
   EXPECT_EQ(run(model, 11), serial);
   EXPECT_NE(run(model, 12), serial);
   // Simulators in different threads are independent.
@@ -321,7 +326,7 @@ TEST(SimulatorTest, WheeledRobotRestsLevelOnItsWheelsAndFrontCaster) {
   for (int step = 0; step < 5; ++step) sim.Step({0.2, 0.0});
   const Eigen::Isometry3d X_WB = sim.robot_pose_3d();
   EXPECT_NEAR(X_WB.translation().z(), 0.0, 0.003);
-  EXPECT_LT(std::acos(X_WB.linear()(2, 2)), 1.5 * kDeg);
+  EXPECT_LT(std::acos(std::min(1.0, X_WB.linear()(2, 2))), 1.5 * kDeg);
 }
 
 TEST(SimulatorTest, CommandsAreClampedToTheConfiguredRanges) {

@@ -146,6 +146,7 @@ struct State {
   Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();
   std::array<double, 2> wheel_angle_rad{0.0, 0.0};
   std::array<double, 2> wheel_rate_radps{0.0, 0.0};
+  std::array<double, 2> wheel_speed_integral_rad{0.0, 0.0};  ///< the wheel-speed PI loop
   std::mt19937_64 rng;  ///< the noise generator, so a restored run draws the same noise
 };
 
