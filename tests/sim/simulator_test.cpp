@@ -3,12 +3,15 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 #include <random>
 #include <thread>
 #include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "common/error.h"
 #include "sim/world_io.h"
@@ -319,6 +322,52 @@ TEST_P(BothModels, RandomSpawnsAreCollisionFreeAndKeepTheClearance) {
     EXPECT_GE(std::abs(spawn.y + 2.0), 0.15 + radius - 1e-9);                  // the column's path
     EXPECT_FALSE(sim.Step({0.1, 0.0}).collision) << "seed " << seed;
   }
+}
+
+TEST_P(BothModels, MeshObstaclesCollide) {
+  // A 0.4 x 0.4 x 0.5 m box written as an OBJ (z from 0 up), static ahead of the robot at
+  // x = 1 (its face at x = 0.8) and, as a convex hull, moving across y = 3 far away.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("asl_simulator_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream obj(dir / "box.obj");
+    for (int i = 0; i < 8; ++i) {
+      obj << "v " << ((i & 1) ? 0.2 : -0.2) << ' ' << ((i & 2) ? 0.2 : -0.2) << ' '
+          << ((i & 4) ? 0.5 : 0.0) << '\n';
+    }
+    obj << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  }
+  WorldSpec world = EmptyWorld();
+  world.source_dir = dir;
+  const Shape mesh{.type = ShapeType::kMesh, .mesh_path = "box.obj"};
+  world.obstacles = {{.kind = ObstacleKind::kBox, .shape = mesh, .pose = {1.0, 0.0, 0.0}},
+                     {.kind = ObstacleKind::kBox,
+                      .shape = mesh,
+                      .motion = Motion{.waypoints_m = {{-2.0, 3.0}, {2.0, 3.0}}}}};
+  Simulator sim(world, Turtlebot(), Exact(GetParam()));
+  std::filesystem::remove_all(dir);  // the shapes are built; the files are not needed any more
+  std::optional<Contact> contact;
+  for (int step = 0; step < 15 && !contact; ++step) {
+    contact = sim.Step({.v_mps = 0.5, .omega_radps = 0.0}).contact;
+  }
+  ASSERT_TRUE(contact.has_value());
+  EXPECT_EQ(contact->obstacle_index, 0);
+  EXPECT_NEAR(contact->point_W.x(), 0.8, 0.01);
+  EXPECT_NEAR(sim.robot_pose().x + 0.178, 0.8, 0.02);
+}
+
+TEST(SimulatorTest, AFlippedRobotIsAFailure) {
+  Simulator sim(EmptyWorld(), Turtlebot(), Exact(DriveModel::kWheeled));
+  EXPECT_FALSE(sim.Step({0.2, 0.0}).failure);
+  State upside_down = sim.GetState();
+  upside_down.q_WB =
+      Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())) * upside_down.q_WB;
+  upside_down.p_WBcm.z() = 0.5;
+  sim.SetState(upside_down);
+  EXPECT_TRUE(sim.Step({0.2, 0.0}).failure);
+  sim.Reset(2);
+  EXPECT_FALSE(sim.Step({0.2, 0.0}).failure);
 }
 
 TEST(SimulatorTest, WheeledRobotRestsLevelOnItsWheelsAndFrontCaster) {

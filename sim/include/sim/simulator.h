@@ -44,7 +44,8 @@ enum class DriveModel {
   /// by velocity motors, gravity and friction. Slower; used for evaluation (sim-to-sim gap).
   /// Each wheel touches the floor as a sphere of the wheel's radius (one point under the axle):
   /// Bullet's cylinder on a plane touches at both rims, and their scrubbing cost 2.6% of the
-  /// yaw rate when turning. Like the real (rigid-bodied) robot it cannot follow a velocity
+  /// yaw rate when turning. The wheel motors track their rates through a PI loop like the
+  /// Kobuki firmware's (exact in steady state). Like a rigid robot it cannot follow a velocity
   /// step: from rest to 0.5 m/s it lags about 2 cm behind, traction-limited while its weight
   /// shifts onto the back caster.
   kWheeled,
