@@ -8,6 +8,7 @@
 
 #include "common/assert.h"
 #include "common/error.h"
+#include "sim/world_io.h"
 
 #include "bullet_builder.h"
 
@@ -206,6 +207,9 @@ struct Model {
 
   Model(const WorldSpec& world_in, const RobotModel& robot_in, const SimulatorOptions& options_in)
       : world(world_in), robot(robot_in), options(options_in) {
+    // A spec built in code passes the rules of a world file (walls of non-zero length,
+    // paths of two waypoints or more...), so nothing below meets a degenerate shape.
+    ValidateWorld(world, "world '" + world.name + "'");
     substeps = ValidateOptions(options);
     pieces = BuildWorldPieces(world, store);
     bodies = BuildRobotBodies(robot, RobotFrameNames{}, store);
@@ -244,9 +248,10 @@ struct QueryWorld {
       auto object = std::make_unique<btCollisionObject>();
       object->setCollisionShape(piece.shape);
       object->setWorldTransform(model.PieceTransform(piece, 0.0, offsets));
-      if (piece.moving) {
-        object->setCollisionFlags(object->getCollisionFlags() |
-                                  btCollisionObject::CF_KINEMATIC_OBJECT);
+      if (piece.moving) {  // kinematic, and not static: spawn probes skip it
+        object->setCollisionFlags(
+            (object->getCollisionFlags() & ~btCollisionObject::CF_STATIC_OBJECT) |
+            btCollisionObject::CF_KINEMATIC_OBJECT);
       }
       Tag(*object, piece.kind, piece.index);
       world.addCollisionObject(object.get());
@@ -646,12 +651,10 @@ struct Simulator::Impl {
     const Eigen::Vector2d p0(X_WR.x, X_WR.y);
     bool near = false;
     for (const internal::WorldPiece& piece : model.pieces) {
-      Eigen::Vector2d centre;
-      double radius = piece.bounding_radius_m;
       if (piece.kind == BodyKind::kWall) {
+        // A wall's box lies within half its thickness (and a corner's rounding, covered by
+        // taking the whole thickness) of its centre line extended by half a thickness.
         const Wall& wall = model.world.walls[piece.index];
-        centre = 0.5 * (wall.start_m + wall.end_m);
-        // Exact for a wall: distance to its centre segment against half its thickness.
         const Eigen::Vector2d along = (wall.end_m - wall.start_m).normalized();
         const Eigen::Vector2d a = wall.start_m - 0.5 * wall.thickness_m * along;
         const Eigen::Vector2d b = wall.end_m + 0.5 * wall.thickness_m * along;
@@ -660,9 +663,11 @@ struct Simulator::Impl {
       }
       const Obstacle& obstacle = model.world.obstacles[piece.index];
       const Pose2 pose = model.PieceObstaclePose(piece.index, time_s(), offsets);
-      centre = Eigen::Vector2d(pose.x, pose.y);
+      double radius = piece.bounding_radius_m;
       if (obstacle.motion) radius += obstacle.motion->speed_mps * period;
-      if ((p0 - centre).norm() <= robot_radius + reach + radius) near = true;
+      if (std::hypot(p0.x() - pose.x, p0.y() - pose.y) <= robot_radius + reach + radius) {
+        near = true;
+      }
     }
 
     StepResult result;

@@ -470,6 +470,13 @@ TEST(SimulatorTest, InvalidOptionsNameTheField) {
               ThrowsMessage<InputError>(HasSubstr("odometry_noise.rotation_per_m")));
 }
 
+TEST(SimulatorTest, AnInvalidWorldBuiltInCodeIsAnInputError) {
+  WorldSpec world = EmptyWorld();
+  world.walls = {{.start_m = {1.0, 1.0}, .end_m = {1.0, 1.0}}};  // zero length
+  EXPECT_THAT([&] { Simulator(world, Turtlebot(), SimulatorOptions{}); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("world 'empty'"), HasSubstr("walls[0]"))));
+}
+
 TEST(SimulatorTest, NoRoomToSpawnIsAnInputError) {
   WorldSpec world = Room();
   world.robot_start.region_min_m = {1.45, 0.95};  // inside the bin
