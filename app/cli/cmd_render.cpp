@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "app/cli/cli.h"
+#include "common/atomic_file.h"
 #include "sim/camera.h"
+#include "sim/ground_truth.h"
 #include "sim/image_io.h"
 #include "sim/render_scene.h"
 #include "sim/robot_model.h"
@@ -34,6 +36,7 @@ int RunRenderCommand(asl::cli::Arguments& args) {
   const std::filesystem::path out = args.String("--out", "frame.png", "the colour PNG to write");
   const std::string depth_format = args.Choice("--depth-format", {"mm16", "gray8"}, "mm16");
   const std::optional<std::string> urdf = args.Optional("--urdf");
+  const std::optional<std::string> ground_truth_path = args.Optional("--ground-truth");
   const bool json = args.Switch("--json");
   args.Finish();
   asl::ThrowUnless(width >= 1 && width <= 8192 && height >= 1 && height <= 8192,
@@ -84,6 +87,23 @@ int RunRenderCommand(asl::cli::Arguments& args) {
                           depth_format == "mm16" ? asl::sim::DepthPngFormat::kMillimetres16
                                                  : asl::sim::DepthPngFormat::kGray8,
                           max_depth_m);
+  // the ground truth as an image: occupied black, reachable white, the rest gray; north up
+  size_t reachable_cells = 0;
+  if (ground_truth_path) {
+    const asl::sim::GroundTruthGrid grid = asl::sim::ComputeGroundTruth(world);
+    std::vector<uint16_t> samples(static_cast<size_t>(grid.width) * grid.height);
+    for (int iy = 0; iy < grid.height; ++iy) {
+      for (int ix = 0; ix < grid.width; ++ix) {
+        const size_t cell = grid.Index(ix, iy);
+        samples[static_cast<size_t>(grid.height - 1 - iy) * grid.width + ix] =
+            grid.occupied[cell] ? 0 : (grid.reachable[cell] ? 255 : 160);
+      }
+    }
+    reachable_cells = grid.ReachableCount();
+    asl::WriteFileAtomically(*ground_truth_path,
+                             asl::sim::EncodePng(grid.width, grid.height, 1, 8, samples));
+  }
+
   size_t valid = 0;
   for (float d : image.depth_m) valid += (std::isfinite(d) && d > 0.0f) ? 1 : 0;
   const double valid_fraction = double(valid) / double(image.depth_m.size());
@@ -100,11 +120,17 @@ int RunRenderCommand(asl::cli::Arguments& args) {
                          {"depth", depth_path.string()},
                          {"depth_format", depth_format},
                          {"valid_depth_fraction", valid_fraction},
-                         {"render_ms", render_ms}});
+                         {"render_ms", render_ms},
+                         {"ground_truth", ground_truth_path.value_or("")},
+                         {"reachable_cells", reachable_cells}});
   } else {
     std::printf("%s camera, %dx%d, %.1f%% pixels with depth, drawn in %.2f ms\n",
                 camera_kind.c_str(), image.width, image.height, 100.0 * valid_fraction, render_ms);
     std::printf("wrote %s\nwrote %s\n", out.c_str(), depth_path.c_str());
+    if (ground_truth_path) {
+      std::printf("wrote %s (ground truth: %zu reachable cells of 0.05 m)\n",
+                  ground_truth_path->c_str(), reachable_cells);
+    }
   }
   return 0;
 }
@@ -116,13 +142,15 @@ const bool registered = asl::cli::RegisterCommand({
         "asl render --world W --pose x,y,theta [--camera kinect|viewer] [--view follow|overview]\n"
         "           [--width N --height N] [--time T] [--out frame.png] [--depth-format "
         "mm16|gray8]\n"
-        "           [--urdf F] [--json]\n"
+        "           [--urdf F] [--ground-truth gt.png] [--json]\n"
         "  kinect: the robot's camera at the URDF's camera_rgb_optical_frame (57 x 43 degrees,\n"
         "  default 320x240; depth 0.4-4 m, 0 elsewhere); the robot's own body is not drawn.\n"
         "  viewer: a free camera that draws the robot too, following it from behind or looking\n"
         "  at the whole world (default 640x480). Moving obstacles are where they are at --time.\n"
         "  Writes <out> (8-bit RGB) and <out stem>_depth.png: 16-bit millimetres (mm16, 0 = no\n"
-        "  reading, as ROS/OpenNI) or 8-bit gray for eyes (gray8: near white, far dark).",
+        "  reading, as ROS/OpenNI) or 8-bit gray for eyes (gray8: near white, far dark).\n"
+        "  --ground-truth writes the world's ground-truth grid (0.05 m cells cut at the lidar's\n"
+        "  height): occupied black, reachable from the spawn for the robot's radius white.",
     .run = RunRenderCommand,
 });
 
