@@ -16,7 +16,10 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
   const long long seed = args.Integer("--seed", 1);
   const long long particles = args.Integer("--particles", options.slam.particles);
   const long long max_scans = args.Integer("--max-scans", 0);
-  options.slam.proposal_samples = int(args.Integer("--proposal-samples", 0));
+  options.slam.proposal_samples =
+      int(args.Integer("--proposal-samples", options.slam.proposal_samples));
+  options.slam.matcher.refine_iterations =
+      int(args.Integer("--refine", options.slam.matcher.refine_iterations));
   if (auto out = args.Optional("--out")) options.out_dir = *out;
   if (auto noisy = args.Optional("--write-noisy-log")) options.noisy_log_path = *noisy;
   options.map_name = args.String("--map-name", "map", "stem of the map files in --out");
@@ -40,6 +43,8 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
                          {"noise", noise},
                          {"seed", seed},
                          {"particles", particles},
+                         {"proposal_samples", options.slam.proposal_samples},
+                         {"refine_iterations", options.slam.matcher.refine_iterations},
                          {"scans", r.scans},
                          {"processed_scans", r.processed_scans},
                          {"resamplings", r.resamplings},
@@ -73,8 +78,8 @@ const bool registered = asl::cli::RegisterCommand({
     .name = "slam-eval",
     .summary = "run the SLAM on a CARMEN log with seeded odometry noise and score it",
     .usage = "asl slam-eval --log L [--noise default|none|strong] [--seed S] [--particles N]\n"
-             "              [--max-scans N] [--proposal-samples K] [--out DIR] [--map-name NAME]\n"
-             "              [--write-noisy-log F] [--json]\n"
+             "              [--max-scans N] [--proposal-samples K] [--refine R] [--out DIR]\n"
+             "              [--map-name NAME] [--write-noisy-log F] [--json]\n"
              "  The log's scan poses are the reference; odometry is made from their increments\n"
              "  with seeded noise (docs/slam.md). Prints ATE/RPE of SLAM and odometry, ms per\n"
              "  scan, real-time factor and peak memory; --out writes <name>.pgm/.yaml/.png and\n"

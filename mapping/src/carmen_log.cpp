@@ -93,6 +93,19 @@ class LineParser {
   std::vector<std::string_view> words_;
 };
 
+}  // namespace
+
+float FlaserAngleIncrement(int beams) {
+  // the SICK resolutions, as GMapping's CARMEN reader has them: 180 or 181 beams are 1° apart,
+  // 360 or 361 beams 0.5°, and so on; other counts spread over 180°
+  for (int per_pi : {180, 360, 540, 720}) {
+    if (beams == per_pi || beams == per_pi + 1) return float(M_PI / per_pi);
+  }
+  return beams > 1 ? float(M_PI / (beams - 1)) : 0.0f;
+}
+
+namespace {
+
 void ParseFlaser(const LineParser& p, int line, const CarmenReadOptions& options, CarmenLog& log) {
   const int n = p.Count(1, "beam count");
   p.ExpectSize(size_t(n) + 11,
@@ -111,7 +124,7 @@ void ParseFlaser(const LineParser& p, int line, const CarmenReadOptions& options
   scan.hostname = p.Word(k + 7, "hostname");
   scan.logger_time_s = p.Number(k + 8, "logger_timestamp");
   scan.scan.angle_min_rad = float(-M_PI / 2);
-  scan.scan.angle_increment_rad = n > 1 ? float(M_PI / (n - 1)) : 0.0f;
+  scan.scan.angle_increment_rad = FlaserAngleIncrement(n);
   scan.scan.range_max_m = options.flaser_range_max_m;
   log.scans.push_back(std::move(scan));
 }

@@ -74,6 +74,8 @@ GMapping::GMapping(const GMappingOptions& options) : options_(options), rng_(opt
   Check(o.matcher.lstep_m > 0, "matcher.lstep_m", "> 0", o.matcher.lstep_m);
   Check(o.matcher.astep_rad > 0, "matcher.astep_rad", "> 0", o.matcher.astep_rad);
   Check(o.matcher.iterations >= 0, "matcher.iterations", ">= 0", o.matcher.iterations);
+  Check(o.matcher.refine_iterations >= 0, "matcher.refine_iterations", ">= 0",
+        o.matcher.refine_iterations);
   Check(o.matcher.lskip >= 0, "matcher.lskip", ">= 0", o.matcher.lskip);
   Check(o.ogain > 0, "ogain", "> 0", o.ogain);
   Check(o.motion.srr >= 0 && o.motion.srt >= 0 && o.motion.str >= 0 && o.motion.stt >= 0,

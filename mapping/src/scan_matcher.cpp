@@ -49,14 +49,14 @@ void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const Prepar
     const float fy = ty + s * scan.free_x[i] + c * scan.free_y[i];
     const int ihx = FastFloor(hx * inv_res), ihy = FastFloor(hy * inv_res);
     const int ofx = FastFloor(fx * inv_res) - ihx, ofy = FastFloor(fy * inv_res) - ihy;
-    float best = -1.0f;
+    float best = -1.0f, best_mx = 0.0f, best_my = 0.0f;
     const int x0 = ihx - k - 1, x1 = ihx + k + 1, y0 = ihy - k - 1, y1 = ihy + k + 1;
     const bool one_patch = (x0 >> kBits) == (x1 >> kBits) && (y0 >> kBits) == (y1 >> kBits) &&
                            ofx >= -1 && ofx <= 1 && ofy >= -1 && ofy <= 1;
     if (one_patch) {
       const GridCell* cells = grid.PatchCells(ihx >> kBits, ihy >> kBits);
       if (cells == nullptr) {
-        per_beam(-1.0f);  // nothing known around the endpoint
+        per_beam(-1.0f, 0.0f, 0.0f);  // nothing known around the endpoint
         continue;
       }
       for (int cy = ihy - k; cy <= ihy + k; ++cy) {
@@ -68,7 +68,11 @@ void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const Prepar
           const float mx = (float(cx) + 0.5f) * res + float(cell.mean_x) * mean_scale;
           const float my = (float(cy) + 0.5f) * res + float(cell.mean_y) * mean_scale;
           const float d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
-          if (best < 0.0f || d2 < best) best = d2;
+          if (best < 0.0f || d2 < best) {
+            best = d2;
+            best_mx = mx;
+            best_my = my;
+          }
         }
       }
     } else {
@@ -79,11 +83,15 @@ void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const Prepar
           const float mx = (float(cx) + 0.5f) * res + float(cell.mean_x) * mean_scale;
           const float my = (float(cy) + 0.5f) * res + float(cell.mean_y) * mean_scale;
           const float d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
-          if (best < 0.0f || d2 < best) best = d2;
+          if (best < 0.0f || d2 < best) {
+            best = d2;
+            best_mx = mx;
+            best_my = my;
+          }
         }
       }
     }
-    per_beam(best);
+    per_beam(best, best_mx, best_my);
   }
 }
 
@@ -121,7 +129,7 @@ double ScanScore(const OccupancyGrid& grid, const Pose2& X_WR, const PreparedSca
                  const ScanMatcherOptions& options) {
   float score = 0.0f;
   const float inv_sigma = float(1.0 / options.sigma);
-  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](float d2) {
+  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](float d2, float, float) {
     if (d2 >= 0.0f) score += ExpNegative(d2 * inv_sigma);
   });
   return score;
@@ -133,7 +141,7 @@ ScanLikelihood ScanScoreAndLikelihood(const OccupancyGrid& grid, const Pose2& X_
   const double inv_sigma = 1.0 / options.sigma;
   const double inv_lsigma = 1.0 / options.lsigma;
   const double no_hit = -0.5 * inv_lsigma;
-  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](float d2) {
+  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](float d2, float, float) {
     if (d2 >= 0.0f) {
       result.score += ExpNegative(d2 * inv_sigma);
       result.log_likelihood += -d2 * inv_lsigma;
@@ -144,6 +152,47 @@ ScanLikelihood ScanScoreAndLikelihood(const OccupancyGrid& grid, const Pose2& X_
   });
   return result;
 }
+
+namespace {
+
+// One round of weighted point-to-point alignment of the endpoints (robot frame) to the cell
+// means they matched (world frame): the closed-form 2D Procrustes solution.
+Pose2 AlignToCellMeans(const OccupancyGrid& grid, const Pose2& X_WR, const PreparedScan& scan,
+                       const ScanMatcherOptions& options) {
+  double sw = 0, spx = 0, spy = 0, sqx = 0, sqy = 0;
+  std::vector<float> wq;
+  wq.reserve(scan.hit_x.size() * 3);
+  const float inv_sigma = float(1.0 / options.sigma);
+  size_t i = 0;
+  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](float d2, float mx, float my) {
+    const float w = d2 >= 0.0f ? ExpNegative(d2 * inv_sigma) : 0.0f;
+    wq.push_back(w);
+    wq.push_back(mx);
+    wq.push_back(my);
+    sw += w;
+    spx += w * scan.hit_x[i];
+    spy += w * scan.hit_y[i];
+    sqx += w * mx;
+    sqy += w * my;
+    ++i;
+  });
+  if (sw < 3.0) return X_WR;
+  const double px = spx / sw, py = spy / sw, qx = sqx / sw, qy = sqy / sw;
+  double dot = 0, cross = 0;
+  for (size_t j = 0; j < scan.hit_x.size(); ++j) {
+    const double w = wq[3 * j];
+    if (w == 0.0) continue;
+    const double ax = scan.hit_x[j] - px, ay = scan.hit_y[j] - py;
+    const double bx = wq[3 * j + 1] - qx, by = wq[3 * j + 2] - qy;
+    dot += w * (ax * bx + ay * by);
+    cross += w * (ax * by - ay * bx);
+  }
+  const double theta = std::atan2(cross, dot);
+  const double c = std::cos(theta), s = std::sin(theta);
+  return {qx - (c * px - s * py), qy - (s * px + c * py), NormalizeAngle(theta)};
+}
+
+}  // namespace
 
 MatchResult OptimizePose(const OccupancyGrid& grid, const Pose2& initial, const PreparedScan& scan,
                          const ScanMatcherOptions& options) {
@@ -177,6 +226,23 @@ MatchResult OptimizePose(const OccupancyGrid& grid, const Pose2& initial, const 
     }
     current = best_local;
   } while (current_score > best_score || refinement < options.iterations);
+  // optional sub-cell refinement: iterate the point-to-cell-mean alignment from the climbed
+  // pose; the score is nearly flat inside a cell, so accept the result unless it lost matches
+  // (score below 98%) or wandered more than a cell from the climbed pose
+  if (options.refine_iterations > 0) {
+    Pose2 refined = current;
+    for (int round = 0; round < options.refine_iterations; ++round) {
+      refined = AlignToCellMeans(grid, refined, scan, options);
+    }
+    const double score = ScanScore(grid, refined, scan, options);
+    ++result.evaluations;
+    const double cell = grid.resolution_m();
+    if (score >= 0.98 * current_score && std::hypot(refined.x - current.x, refined.y - current.y) < cell &&
+        std::abs(NormalizeAngle(refined.theta - current.theta)) < options.astep_rad) {
+      current = refined;
+      current_score = score;
+    }
+  }
   result.X_WR = current;
   result.score = current_score;
   return result;

@@ -43,6 +43,9 @@ TEST(CarmenLogTest, ParsesEveryMessageType) {
   EXPECT_DOUBLE_EQ(f.scan.time_s, 13.0);
   EXPECT_NEAR(f.scan.angle_min_rad, -M_PI / 2, 1e-6);
   EXPECT_NEAR(f.scan.angle_increment_rad, M_PI / 2, 1e-6);  // 3 beams over 180°
+  EXPECT_NEAR(FlaserAngleIncrement(180), M_PI / 180, 1e-7);
+  EXPECT_NEAR(FlaserAngleIncrement(181), M_PI / 180, 1e-7);
+  EXPECT_NEAR(FlaserAngleIncrement(361), M_PI / 360, 1e-7);
   EXPECT_FLOAT_EQ(f.scan.range_max_m, 50.0f);
   const CarmenScan& r = log.scans[1];
   EXPECT_EQ(r.scan.ranges_m, (std::vector<float>{1.5f, 2.5f}));

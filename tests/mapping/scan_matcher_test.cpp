@@ -59,6 +59,27 @@ INSTANTIATE_TEST_SUITE_P(TenCentimetresThreeDegrees, ScanMatcherOffsetTest,
                                            Offset{-0.07, 0.07, -3 * M_PI / 180},
                                            Offset{0.0, -0.1, 3 * M_PI / 180}));
 
+TEST(ScanMatcherTest, SubCellRefinementLandsCloser) {
+  const std::vector<testing::Segment> room = testing::MakeRoom();
+  const OccupancyGrid grid = MapOfRoom(room);
+  ScanMatcherOptions plain;
+  ScanMatcherOptions refined;
+  refined.refine_iterations = 5;
+  double plain_error = 0.0, refined_error = 0.0;
+  for (const Pose2& truth : {Pose2{4.6, 2.8, 0.9}, Pose2{6.1, 4.2, -1.3}, Pose2{2.2, 6.0, 2.5}}) {
+    const PreparedScan prepared =
+        PrepareScan(testing::Raycast(room, truth), {}, 80.0, plain, grid.resolution_m());
+    const Pose2 start{truth.x + 0.06, truth.y - 0.04, truth.theta + 0.03};
+    const MatchResult a = OptimizePose(grid, start, prepared, plain);
+    const MatchResult b = OptimizePose(grid, start, prepared, refined);
+    EXPECT_GE(b.score, 0.98 * a.score);  // the score is nearly flat inside a cell
+    plain_error += std::hypot(a.X_WR.x - truth.x, a.X_WR.y - truth.y);
+    refined_error += std::hypot(b.X_WR.x - truth.x, b.X_WR.y - truth.y);
+  }
+  EXPECT_LT(refined_error / 3, 0.012);
+  EXPECT_LT(refined_error, 0.7 * plain_error);
+}
+
 TEST(ScanMatcherTest, LikelihoodIsHighestAtTheTruePose) {
   const std::vector<testing::Segment> room = testing::MakeRoom();
   const OccupancyGrid grid = MapOfRoom(room);

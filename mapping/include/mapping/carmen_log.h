@@ -48,6 +48,13 @@ struct CarmenReadOptions {
   float flaser_range_max_m = 50.0f;
 };
 
+/// Angle between FLASER beams (rad), which CARMEN does not record: beam i is at
+/// -90° + i·increment. 180 or 181 beams are 1° apart, 360 or 361 beams 0.5° (likewise 540/541,
+/// 720/721), as in GMapping's CARMEN reader; other counts spread evenly over 180°. (For the
+/// 180-beam Intel log this matches the reference poses: with 180°/179 spacing instead, SLAM on
+/// noise-free odometry scores ATE 0.095 m on the first 300 scans, with 1° spacing 0.053 m.)
+float FlaserAngleIncrement(int beams);
+
 /// Parses a log held in memory; `source` names it in error messages.
 /// @throws InputError "<source>:<line>: <message>" for a malformed FLASER, ROBOTLASER1, ODOM or
 /// PARAM line (wrong field count, a field that is not a number, a negative beam count).

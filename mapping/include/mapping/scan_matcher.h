@@ -23,6 +23,10 @@ struct ScanMatcherOptions {
   double lsigma = 0.075;       ///< beam likelihood: log p += -d²/lsigma (m²)
   int lskip = 0;               ///< use every (lskip+1)-th beam for matching and likelihood
   double max_urange_m = 80.0;  ///< beams at least this long are not matched (m)
+  /// Sub-cell refinement after the hill climbing: this many rounds of weighted point-to-point
+  /// alignment of the endpoints to the matched cell means (kept only when the score rises).
+  /// 0 is GMapping's matcher.
+  int refine_iterations = 0;
 };
 
 /// The beams of one scan prepared for matching: endpoint and "one cell in front" point of every
