@@ -141,7 +141,10 @@ MainWindow::MainWindow(const MainWindowOptions& options, std::unique_ptr<UserPro
   CreateStatusBar();
   default_state_ = saveState(kLayoutVersion);
   resize(1280, 800);
-  if (options.restore_layout) RestoreSettings();
+  if (options.restore_layout) {
+    RestoreSettings();
+    layout_restored_ = true;
+  }
 
   connect(document_, &WorldDocument::modifiedChanged, this, &MainWindow::UpdateTitle);
   connect(document_, &WorldDocument::filePathChanged, this, &MainWindow::UpdateTitle);
@@ -299,7 +302,8 @@ QDockWidget* MainWindow::AddPanel(const QString& id, const QString& title, QWidg
   dock->setObjectName("panel_" + id);
   dock->setWidget(widget);
   dock->setAllowedAreas(Qt::AllDockWidgetAreas);
-  addDockWidget(area, dock);
+  // a panel added after the saved layout was applied takes its saved place too
+  if (!layout_restored_ || !restoreDockWidget(dock)) addDockWidget(area, dock);
   panels_.push_back(dock);
   if (panels_menu_ != nullptr) panels_menu_->addAction(dock->toggleViewAction());
   return dock;

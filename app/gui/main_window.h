@@ -146,6 +146,7 @@ class MainWindow : public QMainWindow {
   QLabel* episode_label_ = nullptr;
   QLabel* fps_label_ = nullptr;
   QByteArray default_state_;
+  bool layout_restored_ = false;
 };
 
 }  // namespace asl::app

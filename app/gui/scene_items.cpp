@@ -137,12 +137,19 @@ void ElementItem::Rebuild() {
       body_.setFillRule(Qt::WindingFill);
     }
   }
-  bounds_ = body_.boundingRect().united(detail_.boundingRect()).adjusted(-0.1, -0.1, 0.1, 0.1);
+  pick_ = body_;
+  if (const auto* obstacle = std::get_if<sim::Obstacle>(&value_); obstacle && obstacle->motion) {
+    QPainterPathStroker stroker;
+    stroker.setWidth(kRegionPickWidth_m);
+    pick_.addPath(stroker.createStroke(detail_));
+    pick_.setFillRule(Qt::WindingFill);
+  }
+  bounds_ = pick_.boundingRect().united(detail_.boundingRect()).adjusted(-0.1, -0.1, 0.1, 0.1);
 }
 
 QRectF ElementItem::boundingRect() const { return bounds_; }
 
-QPainterPath ElementItem::shape() const { return body_; }
+QPainterPath ElementItem::shape() const { return pick_; }
 
 void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* /*option*/,
                         QWidget* /*widget*/) {
@@ -336,6 +343,30 @@ ItemValue DragHandle(const ItemValue& value, HandleRole role, int index, const E
       break;
   }
   return result;
+}
+
+std::optional<std::pair<int, Eigen::Vector2d>> WaypointInsertion(const sim::Obstacle& obstacle,
+                                                                 const Eigen::Vector2d& p_W,
+                                                                 double tolerance_m) {
+  if (!obstacle.motion) return std::nullopt;
+  const auto& points = obstacle.motion->waypoints_m;
+  const size_t segments =
+      obstacle.motion->mode == sim::PathMode::kLoop ? points.size() : points.size() - 1;
+  std::optional<std::pair<int, Eigen::Vector2d>> best;
+  double best_distance = tolerance_m;
+  for (size_t i = 0; i < segments; ++i) {
+    const Eigen::Vector2d& a = points[i];
+    const Eigen::Vector2d& b = points[(i + 1) % points.size()];
+    const double length2 = (b - a).squaredNorm();
+    const double t = length2 > 0.0 ? std::clamp((p_W - a).dot(b - a) / length2, 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d q = a + t * (b - a);
+    const double distance = (p_W - q).norm();
+    if (distance <= best_distance) {
+      best_distance = distance;
+      best = std::make_pair(static_cast<int>(i + 1), q);
+    }
+  }
+  return best;
 }
 
 ItemValue Translated(const ItemValue& value, const Eigen::Vector2d& delta_W) {

@@ -3,6 +3,8 @@
 #include <QGraphicsItem>
 #include <QGraphicsRectItem>
 #include <QPainterPath>
+#include <optional>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -42,7 +44,8 @@ class ElementItem : public QGraphicsItem {
 
   ItemRef ref_;
   ItemValue value_;
-  QPainterPath body_;    // the clickable footprint (scene coordinates)
+  QPainterPath body_;    // the footprint (scene coordinates)
+  QPainterPath pick_;    // what a click hits: the footprint and a band along a motion path
   QPainterPath detail_;  // heading marks, motion path, spawn region outline
   QRectF bounds_;
 };
@@ -93,6 +96,13 @@ struct HandleDragOptions {
 /// The value after dragging handle (`role`, `index`) of `value` to `p_W` (world frame, m).
 ItemValue DragHandle(const ItemValue& value, HandleRole role, int index, const Eigen::Vector2d& p_W,
                      const HandleDragOptions& options);
+
+/// Where to insert a waypoint on a moving obstacle's path for a double-click at `p_W`: the
+/// index it gets and the point on the path nearest `p_W`; nullopt when no segment lies within
+/// `tolerance_m`.
+std::optional<std::pair<int, Eigen::Vector2d>> WaypointInsertion(const sim::Obstacle& obstacle,
+                                                                 const Eigen::Vector2d& p_W,
+                                                                 double tolerance_m);
 
 /// The value moved by `delta_W` (m): walls' ends, an obstacle's pose or waypoints, the robot's
 /// pose or spawn region.

@@ -412,6 +412,55 @@ void WorldScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event) {
   QGraphicsScene::mouseReleaseEvent(event);
 }
 
+void WorldScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) {
+  const std::vector<ItemRef> selected = SelectedRefs();
+  if (event->button() != Qt::LeftButton || tool_ != EditorTool::kSelect || drag_ ||
+      selected.size() != 1 || selected.front().kind != ItemKind::kObstacle) {
+    QGraphicsScene::mouseDoubleClickEvent(event);
+    return;
+  }
+  const ItemRef ref = selected.front();
+  const sim::Obstacle before = std::get<sim::Obstacle>(document_->Value(ref));
+  if (!before.motion) {
+    QGraphicsScene::mouseDoubleClickEvent(event);
+    return;
+  }
+  const QTransform transform =
+      views().isEmpty() ? QTransform() : views().front()->viewportTransform();
+  sim::Obstacle after = before;
+  auto& points = after.motion->waypoints_m;
+  QString text;
+  bool on_handle = false;
+  // on a waypoint handle: remove that waypoint (a path keeps at least two)
+  for (QGraphicsItem* item :
+       items(event->scenePos(), Qt::IntersectsItemShape, Qt::DescendingOrder, transform)) {
+    if (item->type() != ElementItem::kHandleType) continue;
+    const auto* handle = static_cast<HandleItem*>(item);
+    on_handle = true;
+    if (handle->role() == HandleRole::kWaypoint && points.size() > 2) {
+      points.erase(points.begin() + handle->index());
+      text = QStringLiteral("Remove waypoint %1").arg(handle->index() + 1);
+    }
+    break;
+  }
+  // on the path: a new waypoint there
+  if (!on_handle) {
+    const double pixels_per_m = views().isEmpty() ? 100.0 : transform.m11();
+    const auto insertion =
+        WaypointInsertion(before, ToWorld(event->scenePos()), 8.0 / pixels_per_m);
+    if (insertion) {
+      points.insert(points.begin() + insertion->first, SnapPoint(insertion->second, SnapStep()));
+      text = QStringLiteral("Add waypoint %1").arg(insertion->first + 1);
+    }
+  }
+  if (text.isEmpty()) {
+    QGraphicsScene::mouseDoubleClickEvent(event);
+    return;
+  }
+  document_->undo_stack()->push(new ChangeItemsCommand(document_, {{ref, before, after}}, text));
+  event->accept();
+}
+
 void WorldScene::FinishDrag() {
   const Drag drag = *drag_;
   drag_.reset();

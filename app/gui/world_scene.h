@@ -98,6 +98,8 @@ class WorldScene : public QGraphicsScene {
   void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
   void mouseMoveEvent(QGraphicsSceneMouseEvent* event) override;
   void mouseReleaseEvent(QGraphicsSceneMouseEvent* event) override;
+  /// With a moving obstacle selected: on its path inserts a waypoint, on a waypoint removes it.
+  void mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   void drawBackground(QPainter* painter, const QRectF& rect) override;
 

@@ -43,6 +43,7 @@ class MainWindowTest : public QObject {
   void closeAsksAndCanBeCancelled();
   void recentFilesNewestFirstAndPruned();
   void panelLayoutIsRemembered();
+  void panelAddedLaterTakesItsSavedPlace();
   void statusBarShowsRunFiguresOnlyWhenReported();
   void aboutListsVersions();
   void menusHaveShortcuts();
@@ -242,6 +243,31 @@ void MainWindowTest::panelLayoutIsRemembered() {
   QCOMPARE(fresh->dockWidgetArea(fresh->findChild<QDockWidget*>("panel_properties")),
            Qt::RightDockWidgetArea);
   QVERIFY(fresh->findChild<QDockWidget*>("panel_history")->isVisible());
+}
+
+void MainWindowTest::panelAddedLaterTakesItsSavedPlace() {
+  {
+    auto window = MakeWindow();
+    window->show();
+    QDockWidget* camera =
+        window->AddPanel("camera", "Camera", new QLabel("frames"), Qt::RightDockWidgetArea);
+    QCOMPARE(window->dockWidgetArea(camera), Qt::RightDockWidgetArea);
+    window->addDockWidget(Qt::BottomDockWidgetArea, camera);
+    QVERIFY(window->close());
+  }
+  auto window = MakeWindow();
+  window->show();
+  // added after construction, as the live views will be
+  QDockWidget* camera =
+      window->AddPanel("camera", "Camera", new QLabel("frames"), Qt::RightDockWidgetArea);
+  QCOMPARE(window->dockWidgetArea(camera), Qt::BottomDockWidgetArea);
+  auto* panels = window->menuBar()->findChild<QMenu*>("menu_view");
+  QVERIFY(panels != nullptr);
+  bool listed = false;
+  for (QMenu* menu : panels->findChildren<QMenu*>()) {
+    for (QAction* action : menu->actions()) listed = listed || action == camera->toggleViewAction();
+  }
+  QVERIFY(listed);
 }
 
 void MainWindowTest::statusBarShowsRunFiguresOnlyWhenReported() {

@@ -28,6 +28,7 @@ class WorldEditorTest : public QObject {
   void copyPasteShiftsAndSelectsCopies();
   void cornerHandleResizesAndRotateHandleSnaps();
   void waypointHandleReshapesPath();
+  void doubleClickAddsAndRemovesWaypoints();
   void robotStartToolClickAndDrag();
   void escapeCancelsPlacement();
   void arrowKeysNudgeSelection();
@@ -256,6 +257,36 @@ void WorldEditorTest::waypointHandleReshapesPath() {
   QVERIFY(motion.waypoints_m[0] == Eigen::Vector2d(-1.0, -1.0));
   QCOMPARE(document_->undo_stack()->text(document_->undo_stack()->count() - 1),
            QStringLiteral("Move waypoint 2"));
+}
+
+void WorldEditorTest::doubleClickAddsAndRemovesWaypoints() {
+  scene_->SetTool(EditorTool::kPedestrian);
+  Drag(At(-2.0, -1.0), At(2.0, -1.0));
+  const int index = static_cast<int>(spec().obstacles.size()) - 1;
+  scene_->SetTool(EditorTool::kSelect);
+  // a click on the path selects its obstacle; a double-click there adds a waypoint
+  QWidget* viewport = view_->viewport();
+  QTest::mouseClick(viewport, Qt::LeftButton, {}, At(1.02, -1.0));
+  QCOMPARE(scene_->SelectedRefs(), (std::vector<ItemRef>{{ItemKind::kObstacle, index}}));
+  QTest::mouseDClick(viewport, Qt::LeftButton, {}, At(1.02, -1.0));
+  QTest::mouseRelease(viewport, Qt::LeftButton, {}, At(1.02, -1.0));
+  const auto points = [&] { return spec().obstacles[index].motion->waypoints_m; };
+  QCOMPARE(points().size(), size_t{3});
+  QVERIFY(points()[1] == Eigen::Vector2d(1.0, -1.0));  // snapped onto the grid
+  QCOMPARE(document_->undo_stack()->text(document_->undo_stack()->count() - 1),
+           QStringLiteral("Add waypoint 2"));
+  // dragging the new waypoint bends the path
+  Drag(At(1.0, -1.0), At(1.0, 0.5));
+  QVERIFY(points()[1] == Eigen::Vector2d(1.0, 0.5));
+  // a double-click on a waypoint removes it
+  QTest::mouseDClick(viewport, Qt::LeftButton, {}, At(1.0, 0.5));
+  QTest::mouseRelease(viewport, Qt::LeftButton, {}, At(1.0, 0.5));
+  QCOMPARE(points().size(), size_t{2});
+  QVERIFY(points()[1] == Eigen::Vector2d(2.0, -1.0));
+  // but never below two
+  QTest::mouseDClick(viewport, Qt::LeftButton, {}, At(2.0, -1.0));
+  QTest::mouseRelease(viewport, Qt::LeftButton, {}, At(2.0, -1.0));
+  QCOMPARE(points().size(), size_t{2});
 }
 
 void WorldEditorTest::robotStartToolClickAndDrag() {
