@@ -7,6 +7,7 @@
 // Prints one JSON object: env_steps_per_s (collection + updates), collect_steps_per_s,
 // learner_gflops, sgemm_gflops (same thread count as the learner) and their ratio.
 
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -15,6 +16,8 @@
 
 #include "rl/synthetic_env.h"
 #include "rl/trainer.h"
+
+#include "agent.h"
 
 int main(int argc, char** argv) {
   using namespace asl::rl;
@@ -51,6 +54,10 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (updates < 1) {
+    std::cerr << "--updates must be >= 1\n";
+    return 2;
+  }
   if (table) {
     for (const char* name : {"rppo", "ppo", "conv"}) {
       NetworkOptions n;
@@ -70,7 +77,6 @@ int main(int argc, char** argv) {
   task.work_us = work_us;
   task.max_steps = 500;
   // the first update warms up allocations and caches; time the rest
-  RunSummary warm{};
   RunSummary total{};
   int seen = 0;
   Trainer trainer(
@@ -84,8 +90,29 @@ int main(int argc, char** argv) {
             u.learner_gflops * (all - o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s);
         total.steps_this_run += o.num_envs * o.ppo.rollout_length;
       }});
+  // batched inference alone, as the actors run it (1 torch thread)
+  double inference_ms = 0.0;
+  {
+    internal::Agent agent(o.network, o.ppo, trainer.network_input(), 1);
+    const NetworkInput& in = trainer.network_input();
+    std::vector<float> images(static_cast<size_t>(o.num_envs) * in.channels * in.height * in.width,
+                              0.5f);
+    std::vector<float> states(static_cast<size_t>(o.num_envs) * in.state_size, 0.1f);
+    std::vector<float> mean(o.num_envs * 2), value(o.num_envs);
+    internal::Agent::SetThreads(1);
+    agent.Act(images.data(), states.data(), o.num_envs, mean.data(), value.data());
+    const int repetitions = 50;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < repetitions; ++i) {
+      agent.Act(images.data(), states.data(), o.num_envs, mean.data(), value.data());
+    }
+    inference_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count() /
+        repetitions;
+  }
   const double sgemm_before = MeasureSgemmGflops(learner_threads);
-  warm = trainer.Run();
+  trainer.Run();
   const double sgemm_after = MeasureSgemmGflops(learner_threads);
   const double sgemm = 0.5 * (sgemm_before + sgemm_after);
   const double seconds = total.collect_seconds + total.update_seconds;
@@ -110,6 +137,7 @@ int main(int argc, char** argv) {
       {"sgemm_gflops_before", sgemm_before},
       {"sgemm_gflops_after", sgemm_after},
       {"learner_vs_sgemm", learner_gflops / sgemm},
+      {"inference_ms_per_step", inference_ms},
       {"update_seconds_mean", total.update_seconds / (seen - 1)},
       {"collect_seconds_mean", total.collect_seconds / (seen - 1)},
   };

@@ -70,7 +70,10 @@ struct PpoOptions {
   int rollout_length = 128;  ///< steps per env per update (K = num_envs·rollout_length)
   int minibatch_size = 256;  ///< samples per gradient step
   MinibatchSampling sampling = MinibatchSampling::kWithReplacement;
-  int num_minibatches = 8;            ///< gradient steps per update (with_replacement)
+  /// Gradient steps per update (with_replacement). 4 × 256 = K: each sample is used once on
+  /// average, which keeps the learner's share of the 2 cores near half at ≈47 MFLOP per sample
+  /// (fwd + bwd of rppo); 8 doubles the reuse at about 2/3 of the throughput.
+  int num_minibatches = 4;
   int epochs = 2;                     ///< passes over the rollout per update (epochs)
   double gamma = 0.99;                ///< discount
   double gae_lambda = 0.95;           ///< GAE λ
