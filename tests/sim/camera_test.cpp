@@ -1,6 +1,8 @@
 #include "sim/camera.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <vector>
 
@@ -422,6 +424,61 @@ TEST(KinectCamera, TurtlebotCameraSitsAtItsOpticalFrameAndNeverSeesTheRobot) {
     for (size_t i = 0; i < drawn.depth_m.size(); ++i) differ += drawn.depth_m[i] != bare.depth_m[i];
     EXPECT_GT(differ, 100);
   }
+}
+
+}  // namespace
+}  // namespace asl::sim
+
+namespace asl::sim {
+namespace {
+
+TEST(RenderScene, MeshObstacleLooksLikeTheBoxItDescribes) {
+  const auto dir = std::filesystem::temp_directory_path() / "asl_camera_test";
+  std::filesystem::create_directories(dir);
+  // a unit cube from z = 0 to 1, centred on its origin in x and y, faces counter-clockwise
+  std::ofstream(dir / "cube.obj") << "v -0.5 -0.5 0\nv 0.5 -0.5 0\nv 0.5 0.5 0\nv -0.5 0.5 0\n"
+                                     "v -0.5 -0.5 1\nv 0.5 -0.5 1\nv 0.5 0.5 1\nv -0.5 0.5 1\n"
+                                     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\n"
+                                     "f 4 1 5 8\n";
+  WorldSpec mesh_world = EmptyWorld();
+  mesh_world.source_dir = dir;
+  mesh_world.obstacles = {Obstacle{
+      .shape = {.type = ShapeType::kMesh, .mesh_path = "cube.obj", .mesh_scale = {0.6, 0.8, 1.2}},
+      .pose = {1.8, 0.2, 0.5},
+      .color = {0.9f, 0.2f, 0.2f}}};
+  WorldSpec box_world = mesh_world;
+  box_world.obstacles[0].shape = {.type = ShapeType::kBox, .box_size_m = {0.6, 0.8, 1.2}};
+  RenderScene mesh_scene(mesh_world);
+  RenderScene box_scene(box_world);
+  EXPECT_EQ(mesh_scene.TriangleCount(RenderObjectKind::kObstacle), 12u);
+  KinectCamera camera(OpticalMount(), KinectOptions{.width = 160, .height = 120});
+  const RgbdImage mesh_image = camera.Capture(mesh_scene, Eigen::Isometry3d::Identity());
+  const RgbdImage& box_image = camera.Capture(box_scene, Eigen::Isometry3d::Identity());
+  int box_pixels = 0;
+  for (size_t i = 0; i < box_image.depth_m.size(); ++i) {
+    EXPECT_NEAR(mesh_image.depth_m[i], box_image.depth_m[i], 1e-4) << i;
+    box_pixels += box_image.rgb[3 * i] > 2 * box_image.rgb[3 * i + 1];  // red
+  }
+  EXPECT_GT(box_pixels, 1000);
+  EXPECT_EQ(mesh_image.rgb, box_image.rgb);
+}
+
+TEST(ViewerCamera, LookAtPointsTheOpticalAxisAtTheTarget) {
+  const Eigen::Isometry3d X_WC = ViewerCamera::LookAt({1.0, 2.0, 3.0}, {4.0, 6.0, 3.0});
+  EXPECT_TRUE(X_WC.linear().col(2).isApprox(Eigen::Vector3d(0.6, 0.8, 0.0), 1e-12));  // forward
+  EXPECT_NEAR(X_WC.linear().col(1).z(), -1.0, 1e-12);  // level: image down is world down
+  EXPECT_TRUE(X_WC.linear().col(0).isApprox(Eigen::Vector3d(0.8, -0.6, 0.0), 1e-12));  // right
+  EXPECT_NEAR(X_WC.linear().determinant(), 1.0, 1e-12);
+  const Eigen::Isometry3d down = ViewerCamera::LookAt({0, 0, 2}, {1, 0, 0});
+  EXPECT_LT(down.linear().col(1).z(), 0.0);  // image down points down in the world
+
+  const OrbitView orbit{
+      .target_m = {1, 1, 0}, .azimuth_rad = 0.0, .elevation_rad = 0.0, .distance_m = 5.0};
+  EXPECT_TRUE(ViewerCamera::OrbitPose(orbit).translation().isApprox(Eigen::Vector3d(6, 1, 0)));
+  const Eigen::Isometry3d follow = ViewerCamera::FollowPose({}, Pose2{1.0, 0.0, M_PI / 2});
+  EXPECT_NEAR(follow.translation().x(), 1.0, 1e-12);
+  EXPECT_LT(follow.translation().y(), 0.0);  // behind a robot heading +y
+  EXPECT_GT(follow.linear().col(2).y(), 0.0);
 }
 
 }  // namespace
