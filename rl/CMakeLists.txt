@@ -11,6 +11,7 @@ set(ASL_RL_SOURCES
   src/worker_pool.cpp
   src/trainer.cpp
   src/policy.cpp
+  src/evaluate.cpp
   src/synthetic_env.cpp
   src/runtime.cpp
 )

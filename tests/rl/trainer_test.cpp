@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "common/atomic_file.h"
+#include "rl/evaluate.h"
 #include "rl/policy.h"
 #include "rl/synthetic_env.h"
 
@@ -96,10 +97,9 @@ TEST(TrainerTest, LearnsTheBrightTargetTask) {
   BrightTargetEnv env(SmallTask());
   Observation obs;
   obs.Resize(env.observation_spec());
-  double total = 0.0, steering_error = 0.0;
+  double steering_error = 0.0;
   int steps = 0;
-  const int episodes = 20;
-  for (int episode = 0; episode < episodes; ++episode) {
+  for (int episode = 0; episode < 5; ++episode) {
     env.Reset(1000 + episode, obs);
     policy->Reset();
     for (bool done = false; !done;) {
@@ -108,12 +108,22 @@ TEST(TrainerTest, LearnsTheBrightTargetTask) {
       steering_error += std::abs(std::clamp<double>(action.continuous[1], -1, 1) - target);
       ++steps;
       const StepResult r = env.Step(action, obs);
-      total += r.reward;
       done = r.terminated || r.truncated;
     }
   }
-  EXPECT_GT(total / episodes, 15.0) << "training returns " << first << " -> " << last;
   EXPECT_LT(steering_error / steps, 0.25);
+  const EvaluationResult eval =
+      EvaluatePolicy(*policy, env, {.episodes = 20, .stochastic = false, .seed = 3});
+  EXPECT_EQ(eval.episodes.size(), 20u);
+  EXPECT_GT(eval.mean_return, 15.0) << "training returns " << first << " -> " << last;
+  EXPECT_LE(eval.collision_rate, 0.05);
+  // stochastic evaluation is reproducible for a seed and worse than the mean action here
+  const EvaluationResult noisy1 =
+      EvaluatePolicy(*policy, env, {.episodes = 5, .stochastic = true, .seed = 4});
+  const EvaluationResult noisy2 =
+      EvaluatePolicy(*policy, env, {.episodes = 5, .stochastic = true, .seed = 4});
+  EXPECT_EQ(noisy1.mean_return, noisy2.mean_return);
+  EXPECT_LT(noisy1.mean_return, eval.mean_return);
 }
 
 TEST(TrainerTest, SameSeedSameRun) {

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "rl/env.h"
+#include "rl/policy.h"
+
+/// @file
+/// Evaluation of a trained policy on one Env (what `asl eval` reports).
+
+namespace asl::rl {
+
+struct EvaluationOptions {
+  int episodes = 10;        ///< episodes to run
+  bool stochastic = false;  ///< sample actions instead of taking the mean (the mean is the default)
+  uint64_t seed = 1;        ///< episode seeds and, when stochastic, the action noise
+  int max_steps = 100'000;  ///< safety cap per episode, steps (the Env's own limit should end it)
+};
+
+/// One evaluated episode.
+struct EvaluatedEpisode {
+  double episode_return = 0.0;  ///< undiscounted
+  int length = 0;               ///< steps
+  bool collision = false;
+  double mean_v_mps = 0.0;
+  double mean_abs_omega_radps = 0.0;
+};
+
+struct EvaluationResult {
+  std::vector<EvaluatedEpisode> episodes;
+  double mean_return = 0.0;
+  double std_return = 0.0;      ///< population standard deviation over episodes
+  double collision_rate = 0.0;  ///< fraction of episodes ended by a collision
+  double mean_length = 0.0;     ///< steps
+};
+
+/// Runs `options.episodes` episodes of `policy` on `env` (episode i reset with a seed drawn from
+/// a generator seeded with `options.seed`). Deterministic for a given seed.
+/// @throws InputError when the env's observation does not fit the policy.
+EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOptions& options);
+
+}  // namespace asl::rl

@@ -1,0 +1,59 @@
+#include "rl/evaluate.h"
+
+#include <cmath>
+#include <random>
+
+#include "common/error.h"
+
+namespace asl::rl {
+
+EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOptions& options) {
+  ThrowUnless(options.episodes >= 1, "EvaluationOptions.episodes: must be >= 1");
+  const ObservationSpec spec = env.observation_spec();
+  const ObservationSpec expected = policy.env_spec();
+  ThrowUnless(spec.channels == expected.channels && spec.height == expected.height &&
+                  spec.width == expected.width && spec.state_size >= expected.state_size,
+              "evaluation: the env gives " + std::to_string(spec.channels) + "x" +
+                  std::to_string(spec.height) + "x" + std::to_string(spec.width) + " images and " +
+                  std::to_string(spec.state_size) + " state values, the policy was trained on " +
+                  std::to_string(expected.channels) + "x" + std::to_string(expected.height) + "x" +
+                  std::to_string(expected.width) + " and " + std::to_string(expected.state_size) +
+                  " (use the observation options the policy was trained with)");
+  std::mt19937_64 rng(options.seed);
+  Observation obs;
+  obs.Resize(spec);
+  EvaluationResult result;
+  for (int i = 0; i < options.episodes; ++i) {
+    env.Reset(rng(), obs);
+    policy.Reset();
+    EvaluatedEpisode episode;
+    double sum_v = 0.0, sum_omega = 0.0;
+    for (int t = 0; t < options.max_steps; ++t) {
+      const Action action = policy.Act(obs, options.stochastic ? &rng : nullptr);
+      const StepResult step = env.Step(action, obs);
+      episode.episode_return += step.reward;
+      ++episode.length;
+      sum_v += step.info.v_mps;
+      sum_omega += std::abs(step.info.omega_radps);
+      if (step.collision) episode.collision = true;
+      if (step.terminated || step.truncated) break;
+    }
+    episode.mean_v_mps = sum_v / episode.length;
+    episode.mean_abs_omega_radps = sum_omega / episode.length;
+    result.episodes.push_back(episode);
+  }
+  const double n = static_cast<double>(result.episodes.size());
+  for (const EvaluatedEpisode& e : result.episodes) {
+    result.mean_return += e.episode_return / n;
+    result.collision_rate += (e.collision ? 1.0 : 0.0) / n;
+    result.mean_length += e.length / n;
+  }
+  for (const EvaluatedEpisode& e : result.episodes) {
+    result.std_return +=
+        (e.episode_return - result.mean_return) * (e.episode_return - result.mean_return) / n;
+  }
+  result.std_return = std::sqrt(result.std_return);
+  return result;
+}
+
+}  // namespace asl::rl
