@@ -212,7 +212,7 @@ struct Model {
     ValidateWorld(world, "world '" + world.name + "'");
     substeps = ValidateOptions(options);
     pieces = BuildWorldPieces(world, store);
-    bodies = BuildRobotBodies(robot, RobotFrameNames{}, store);
+    bodies = BuildRobotBodies(robot, options.frame_names, store);
     const Eigen::Vector2d centre = 0.5 * (world.bounds.min_m + world.bounds.max_m);
     const Eigen::Vector2d half =
         0.5 * (world.bounds.max_m - world.bounds.min_m) + Eigen::Vector2d::Constant(5.0);

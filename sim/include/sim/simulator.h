@@ -108,6 +108,8 @@ struct SimulatorOptions {
   double max_tilt_rad = 0.6;
   /// Random spawns: tries before giving up.
   int spawn_attempts = 2000;
+  /// The URDF names the simulator looks for (the two wheel joints it drives).
+  RobotFrameNames frame_names;
 };
 
 /// Where and with what the robot touched something during a Step.
