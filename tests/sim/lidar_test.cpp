@@ -13,6 +13,7 @@
 #include "sim/camera.h"
 #include "sim/render_scene.h"
 #include "sim/robot_model.h"
+#include "sim/world_io.h"
 
 #include "bullet_reference.h"
 
@@ -293,6 +294,46 @@ TEST(Lidar, TurtlebotLidarSitsOnTheTopPlate) {
   EXPECT_NEAR(lidar.height_m(), 0.4398, 1e-9);
   const LaserScan scan = lidar.Scan({1.0, 0.5, M_PI / 2}, {});
   EXPECT_NEAR(scan.ranges_m[180], 1.5, 1e-5);  // facing +y from y = 0.5 in a room to y = 2
+}
+
+}  // namespace
+}  // namespace asl::sim
+
+namespace asl::sim {
+namespace {
+
+// The fake laser (rasterized depth) and the analytic lidar agree on the shipped complex world.
+TEST(FakeLaser, AgreesWithTheAnalyticLidarAtTheCameraHeight) {
+  const WorldSpec world =
+      LoadWorld(std::filesystem::path(ASL_SOURCE_DIR) / "assets/worlds/complex.json");
+  RenderScene scene(world);
+  std::vector<Pose2> obstacles;
+  for (const Obstacle& o : world.obstacles) obstacles.push_back(ObstaclePoseAt(o, 0.0));
+  scene.SetObstaclePoses(obstacles);
+  const double height = 0.3;
+  const Eigen::Isometry3d X_BC = ViewerCamera::LookAt({0, 0, height}, {1, 0, height});
+  KinectCamera camera(X_BC, KinectOptions{.width = 640, .height = 480});
+  Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();
+  X_BL.translation().z() = height;
+  Lidar lidar(world, X_BL, LidarOptions{.noise_stddev_m = 0.0});
+  lidar.SetObstaclePoses(obstacles);
+  int compared = 0;
+  int agree = 0;
+  std::vector<Pose2> poses = {{0.3, -2.0, 1.75}, {-1.0, 1.0, -0.5}, {2.0, 0.0, 3.0}};
+  for (int k = 0; k < 12; ++k) poses.push_back({-3.0 + 0.5 * k, 0.4 * (k % 5) - 1.0, 0.9 * k});
+  for (const Pose2& X_WR : poses) {
+    const LaserScan fake =
+        DepthImageToLaserScan(camera.Capture(scene, ToIsometry(X_WR)), camera.intrinsics());
+    for (int i = 0; i < static_cast<int>(fake.ranges_m.size()); ++i) {
+      if (!fake.IsValid(i)) continue;
+      const double expected = lidar.CastRay({X_WR.x, X_WR.y}, X_WR.theta + fake.Angle(i), 4.0);
+      ++compared;
+      agree += std::abs(fake.ranges_m[i] - expected) <= 0.02 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(compared, 500);
+  ::testing::Test::RecordProperty("within_2cm_fraction", std::to_string(double(agree) / compared));
+  EXPECT_GE(static_cast<double>(agree) / compared, 0.98) << agree << " of " << compared;
 }
 
 }  // namespace
