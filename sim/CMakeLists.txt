@@ -20,7 +20,6 @@ set(ASL_SIM_PHYSICS_SOURCES
 # Meshes, the rasterizer, cameras, lidar and ground truth.
 set(ASL_SIM_SENSOR_SOURCES
   src/mesh_loader.cpp
-  src/link_pose.cpp
   src/render_scene.cpp
   src/rasterizer.cpp
   src/camera.cpp

@@ -7,7 +7,6 @@
 #include "common/assert.h"
 #include "common/error.h"
 
-#include "link_pose.h"
 
 namespace asl::sim {
 namespace {
@@ -51,7 +50,7 @@ KinectCamera::KinectCamera(const Eigen::Isometry3d& X_BC, const KinectOptions& o
 
 KinectCamera::KinectCamera(const RobotModel& robot, const KinectOptions& options,
                            const RobotFrameNames& names)
-    : KinectCamera(internal::LinkPoseInRootFrame(robot, names.camera_link), options) {}
+    : KinectCamera(robot.LinkPoseInRoot(names.camera_link), options) {}
 
 const RgbdImage& KinectCamera::Capture(const RenderScene& scene, const Eigen::Isometry3d& X_WB) {
   rasterizer_.Render(scene, X_WB * X_BC_, RasterFilter{.draw_robot = false}, image_);

@@ -6,7 +6,6 @@
 
 #include "common/error.h"
 
-#include "link_pose.h"
 #include "planar_section.h"
 
 namespace asl::sim {
@@ -50,7 +49,7 @@ Lidar::Lidar(const WorldSpec& world, const Eigen::Isometry3d& X_BL, const LidarO
 
 Lidar::Lidar(const WorldSpec& world, const RobotModel& robot, const LidarOptions& options,
              const RobotFrameNames& names)
-    : Lidar(world, internal::LinkPoseInRootFrame(robot, names.lidar_link), options) {}
+    : Lidar(world, robot.LinkPoseInRoot(names.lidar_link), options) {}
 
 Lidar::~Lidar() = default;
 Lidar::Lidar(Lidar&&) noexcept = default;

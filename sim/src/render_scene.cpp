@@ -8,7 +8,6 @@
 #include "common/assert.h"
 #include "common/error.h"
 
-#include "link_pose.h"
 
 namespace asl::sim {
 namespace {
@@ -225,7 +224,7 @@ void RenderScene::Build(const RobotModel* robot) {
     has_robot_ = true;
     int visual_index = 0;
     for (const RobotLink& link : robot->links) {
-      const Eigen::Isometry3d X_BL = internal::LinkPoseInRootFrame(*robot, link.name);
+      const Eigen::Isometry3d X_BL = robot->LinkPoseInRoot(link.name);
       for (const LinkGeometry& visual : link.visuals) {
         RenderObject object;
         object.kind = RenderObjectKind::kRobot;
