@@ -7,7 +7,6 @@
 #include "common/assert.h"
 #include "common/error.h"
 
-
 namespace asl::sim {
 namespace {
 

@@ -8,7 +8,6 @@
 #include "common/assert.h"
 #include "common/error.h"
 
-
 namespace asl::sim {
 namespace {
 
