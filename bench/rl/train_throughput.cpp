@@ -81,15 +81,15 @@ int main(int argc, char** argv) {
   int seen = 0;
   Trainer trainer(
       o, [task](int) { return std::make_unique<BrightTargetEnv>(task); },
-      {.on_update = [&](const UpdateStats& u) {
-        if (++seen == 1) return;
-        total.collect_seconds += o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s;
-        const double all = o.num_envs * o.ppo.rollout_length / u.steps_per_s;
-        total.update_seconds += all - o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s;
-        total.learner_gflops +=
-            u.learner_gflops * (all - o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s);
-        total.steps_this_run += o.num_envs * o.ppo.rollout_length;
-      }});
+      {.on_episode = {}, .on_update = [&](const UpdateStats& u) {
+         if (++seen == 1) return;
+         total.collect_seconds += o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s;
+         const double all = o.num_envs * o.ppo.rollout_length / u.steps_per_s;
+         total.update_seconds += all - o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s;
+         total.learner_gflops +=
+             u.learner_gflops * (all - o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s);
+         total.steps_this_run += o.num_envs * o.ppo.rollout_length;
+       }});
   // batched inference alone, as the actors run it (1 torch thread)
   double inference_ms = 0.0;
   {

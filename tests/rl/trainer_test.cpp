@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "common/atomic_file.h"
+#include "common/error.h"
 #include "rl/evaluate.h"
 #include "rl/policy.h"
 #include "rl/synthetic_env.h"
@@ -237,6 +238,61 @@ TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
   EXPECT_EQ(after.at("net.conv1.weight"), before.at("net.conv1.weight"));
   EXPECT_EQ(after.at("net.conv3_pointwise.bias"), before.at("net.conv3_pointwise.bias"));
   EXPECT_NE(after.at("net.actor.0.weight"), before.at("net.actor.0.weight"));
+}
+
+}  // namespace
+}  // namespace asl::rl
+
+namespace asl::rl {
+namespace {
+
+TEST(TrainerTest, StopDuringCollectionDropsThePartialRollout) {
+  const auto dir = TempDir("stop_mid");
+  TrainerOptions o = SmallRun(10);
+  o.run_dir = dir.string();
+  o.ppo.rollout_length = 64;  // longer than one 20-step episode
+  Trainer* self = nullptr;
+  int episodes_seen = 0;
+  Trainer trainer(o, Factory(),
+                  {.on_episode =
+                       [&](const EpisodeStats&) {
+                         if (++episodes_seen == 1) self->RequestStop();
+                       },
+                   .on_update = {}});
+  self = &trainer;
+  const RunSummary summary = trainer.Run();
+  EXPECT_TRUE(summary.stopped);
+  EXPECT_EQ(summary.progress.updates, 0);
+  EXPECT_EQ(summary.progress.env_steps, 0);
+  EXPECT_EQ(summary.progress.episodes, 0);
+  EXPECT_GE(episodes_seen, 1);
+  EXPECT_EQ(LoadCheckpoint(dir / Trainer::kCheckpointFile).progress.env_steps, 0);
+}
+
+TEST(TrainerTest, FrameStackAndStateOptionsShapeTheNetworkAndThePolicy) {
+  const auto dir = TempDir("frame_stack");
+  TrainerOptions o = SmallRun(1);
+  o.run_dir = dir.string();
+  o.observation.frame_stack = 3;
+  o.observation.use_state = false;
+  Trainer trainer(o, Factory());
+  EXPECT_EQ(trainer.network_input(),
+            (NetworkInput{.channels = 9, .height = 36, .width = 48, .state_size = 0}));
+  trainer.Run();
+  const std::unique_ptr<Policy> policy = Policy::Load(dir / Trainer::kCheckpointFile);
+  EXPECT_EQ(policy->env_spec(),
+            (ObservationSpec{.channels = 3, .height = 36, .width = 48, .state_size = 0}));
+  BrightTargetEnv env(SmallTask());
+  Observation obs;
+  obs.Resize(env.observation_spec());
+  env.Reset(1, obs);
+  policy->Reset();
+  const Action first = policy->Act(obs);
+  EXPECT_TRUE(std::isfinite(first.continuous[0]) && std::isfinite(first.continuous[1]));
+  // a frame of the wrong size is an input error naming the sizes
+  Observation wrong;
+  wrong.Resize({.channels = 3, .height = 60, .width = 80, .state_size = 0});
+  EXPECT_THROW(policy->Act(wrong), InputError);
 }
 
 }  // namespace
