@@ -99,6 +99,8 @@ int ValidateOptions(const SimulatorOptions& o) {
   Require(o.max_tilt_rad > 0.0 && o.max_tilt_rad <= M_PI, "max_tilt_rad", "must be in (0, pi]",
           o.max_tilt_rad);
   Require(o.spawn_attempts >= 1, "spawn_attempts", "must be >= 1", o.spawn_attempts);
+  Require(o.solver_iterations >= 1 && o.solver_iterations <= 1000, "solver_iterations",
+          "must be in [1, 1000], usually 10", o.solver_iterations);
   return static_cast<int>(substeps);
 }
 
@@ -315,6 +317,7 @@ struct WheeledWorld {
                const State& state) {
     const SimulatorOptions& options = model.options;
     world.setGravity(btVector3(0, 0, static_cast<btScalar>(-kGravity_mps2)));
+    world.getSolverInfo().m_numIterations = options.solver_iterations;
 
     // Floor, walls, obstacles.
     auto floor = std::make_unique<btCollisionObject>();

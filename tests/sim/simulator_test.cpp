@@ -254,7 +254,7 @@ TEST_P(BothModels, SameSeedSameCommandsGiveABitIdenticalTrajectory) {
   // The golden trajectory of this scene. If physics, the URDF or this scene changed on
   // purpose, update the constant; otherwise determinism broke (x86-64, no FMA contraction).
   const uint64_t golden =
-      model == DriveModel::kPlanar ? 15360219393436776008ull : 18418786301769996477ull;
+      model == DriveModel::kPlanar ? 15360219393436776008ull : 18414367700412638011ull;
   EXPECT_EQ(serial, golden);
   EXPECT_EQ(run(model, 11), serial);
   EXPECT_NE(run(model, 12), serial);

@@ -104,6 +104,11 @@ struct SimulatorOptions {
   double max_wheel_torque_nm = 6.0;
   /// Wheeled model: Coulomb friction of wheel on floor (the casters have none).
   double wheel_friction = 1.0;
+  /// Wheeled model: Bullet's constraint-solver iterations per physics step (contacts, friction,
+  /// wheel motors). Bullet's default is 10; with the wheel-speed loop closing the motors'
+  /// error, 4-10 iterations gave the same 2 s straight and turning runs within 2 mm and 0.1
+  /// deg, and 6 is ~15% faster than 10.
+  int solver_iterations = 6;
   /// Robot poses whose roll or pitch exceed this (rad) count as flipped (StepResult::failure).
   double max_tilt_rad = 0.6;
   /// Random spawns: tries before giving up.
