@@ -10,6 +10,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/exploration_flags.h"
 #include "common/atomic_file.h"
+#include "rl/evaluate.h"
 #include "rl/exploration_env.h"
 #include "rl/exploration_run.h"
 #include "rl/policy.h"
@@ -18,14 +19,6 @@
 
 namespace asl::cli {
 namespace {
-
-struct EpisodeResult {
-  double episode_return = 0.0;
-  int length = 0;
-  bool collision = false;
-  double mean_speed_mps = 0.0;
-  double mean_abs_omega_radps = 0.0;
-};
 
 int RunEval(Arguments& arguments) {
   const bool json_output = arguments.Switch("--json");
@@ -68,66 +61,39 @@ int RunEval(Arguments& arguments) {
                      "--state and --camera against how it was trained)");
   }
 
-  std::mt19937_64 episode_seeds(seed);
-  std::mt19937_64 action_rng(seed ^ 0x5deece66dULL);
-  rl::Observation obs;
-  obs.Resize(env.observation_spec());
-  std::vector<EpisodeResult> results;
-  ProgressBar bar("eval", static_cast<double>(episodes));
-  for (long long e = 0; e < episodes; ++e) {
-    env.Reset(episode_seeds(), obs);
-    policy->Reset();
-    EpisodeResult result;
-    double speed_sum = 0.0, omega_sum = 0.0;
-    for (;;) {
-      const rl::Action action = policy->Act(obs, stochastic ? &action_rng : nullptr);
-      const rl::StepResult step = env.Step(action, obs);
-      result.episode_return += step.reward;
-      ++result.length;
-      speed_sum += step.info.v_mps;
-      omega_sum += std::abs(step.info.omega_radps);
-      if (step.terminated || step.truncated) {
-        result.collision = step.collision;
-        break;
-      }
-    }
-    result.mean_speed_mps = speed_sum / result.length;
-    result.mean_abs_omega_radps = omega_sum / result.length;
-    results.push_back(result);
-    bar.Update(static_cast<double>(e + 1));
-  }
-  bar.Finish();
+  rl::EvaluationOptions evaluation;
+  evaluation.episodes = static_cast<int>(episodes);
+  evaluation.stochastic = stochastic;
+  evaluation.seed = seed;
+  const rl::EvaluationResult evaluated = rl::EvaluatePolicy(*policy, env, evaluation);
+  const std::vector<rl::EvaluatedEpisode>& results = evaluated.episodes;
 
   // Table 2: the returns of the episodes without a collision, and their average
   std::vector<double> noncollision;
-  int collisions = 0;
-  for (const EpisodeResult& r : results) {
-    if (r.collision) {
-      ++collisions;
-    } else {
-      noncollision.push_back(r.episode_return);
-    }
+  for (const rl::EvaluatedEpisode& r : results) {
+    if (!r.collision) noncollision.push_back(r.episode_return);
   }
   const double mean_noncollision =
       noncollision.empty() ? std::nan("")
                            : std::accumulate(noncollision.begin(), noncollision.end(), 0.0) /
                                  static_cast<double>(noncollision.size());
-  double mean_return = 0.0, mean_speed = 0.0;
-  for (const EpisodeResult& r : results) {
-    mean_return += r.episode_return / static_cast<double>(results.size());
-    mean_speed += r.mean_speed_mps / static_cast<double>(results.size());
+  const double mean_return = evaluated.mean_return;
+  double mean_speed = 0.0;
+  for (const rl::EvaluatedEpisode& r : results) {
+    mean_speed += r.mean_v_mps / static_cast<double>(results.size());
   }
   // the paper reports five random non-collision episodes: pick them with the seed
   std::vector<double> five = noncollision;
-  std::shuffle(five.begin(), five.end(), episode_seeds);
+  std::mt19937_64 pick(seed);
+  std::shuffle(five.begin(), five.end(), pick);
   if (five.size() > 5) five.resize(5);
 
   if (csv_path) {
     std::ostringstream csv;
-    csv << "episode,return,length,collision,mean_speed_mps,mean_abs_omega_radps\n";
+    csv << "episode,return,length,collision,mean_v_mps,mean_abs_omega_radps\n";
     for (size_t i = 0; i < results.size(); ++i) {
       csv << i << ',' << results[i].episode_return << ',' << results[i].length << ','
-          << (results[i].collision ? 1 : 0) << ',' << results[i].mean_speed_mps << ','
+          << (results[i].collision ? 1 : 0) << ',' << results[i].mean_v_mps << ','
           << results[i].mean_abs_omega_radps << '\n';
     }
     WriteFileAtomically(*csv_path, csv.str());
@@ -137,14 +103,13 @@ int RunEval(Arguments& arguments) {
     return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
   };
   nlohmann::json per_episode = nlohmann::json::array();
-  for (const EpisodeResult& r : results) {
+  for (const rl::EvaluatedEpisode& r : results) {
     per_episode.push_back({{"return", r.episode_return},
                            {"length", r.length},
                            {"collision", r.collision},
-                           {"mean_speed_mps", r.mean_speed_mps}});
+                           {"mean_speed_mps", r.mean_v_mps}});
   }
-  const double collision_rate =
-      static_cast<double>(collisions) / static_cast<double>(results.size());
+  const double collision_rate = evaluated.collision_rate;
   if (json_output) {
     PrintJson({{"policy", policy_path.string()},
                {"world", world_path},
