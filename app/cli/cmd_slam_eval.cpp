@@ -58,6 +58,8 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
                          {"processing_s", r.processing_s},
                          {"log_duration_s", r.log_duration_s},
                          {"realtime_factor", r.realtime_factor},
+                         {"processing_cpu_s", r.processing_cpu_s},
+                         {"realtime_factor_cpu", r.realtime_factor_cpu},
                          {"peak_rss_mb", r.peak_rss_mb},
                          {"peak_map_mb", r.peak_map_mb},
                          {"files", r.files_written}});

@@ -237,7 +237,8 @@ MatchResult OptimizePose(const OccupancyGrid& grid, const Pose2& initial, const 
     const double score = ScanScore(grid, refined, scan, options);
     ++result.evaluations;
     const double cell = grid.resolution_m();
-    if (score >= 0.98 * current_score && std::hypot(refined.x - current.x, refined.y - current.y) < cell &&
+    if (score >= 0.98 * current_score &&
+        std::hypot(refined.x - current.x, refined.y - current.y) < cell &&
         std::abs(NormalizeAngle(refined.theta - current.theta)) < options.astep_rad) {
       current = refined;
       current_score = score;

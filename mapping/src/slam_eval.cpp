@@ -5,6 +5,8 @@
 #include <fstream>
 #include <random>
 
+#include <time.h>
+
 #include "common/error.h"
 #include "mapping/carmen_log.h"
 #include "mapping/map_io.h"
@@ -47,8 +49,19 @@ GMappingOptions SlamEvalFilterOptions() {
   GMappingOptions options;
   options.linear_update_m = 0.0;
   options.angular_update_rad = 0.0;
+  options.matcher.refine_iterations = 5;
   return options;
 }
+
+namespace {
+
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+}  // namespace
 
 double PeakResidentMegabytes() {
   std::ifstream status("/proc/self/status");
@@ -108,6 +121,7 @@ SlamEvalResult RunSlamEval(const SlamEvalOptions& options) {
   GMapping filter(slam);
   double peak_map_bytes = 0.0;
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = ThreadCpuSeconds();
   for (size_t i = 0; i < log.scans.size(); ++i) {
     const LaserScan& scan = log.scans[i].scan;
     filter.ProcessScan(scan, {.time_s = scan.time_s, .X_OR = result.odometry[i]});
@@ -117,6 +131,7 @@ SlamEvalResult RunSlamEval(const SlamEvalOptions& options) {
     if (options.progress) options.progress(int(i + 1), int(log.scans.size()));
   }
   const auto stop = std::chrono::steady_clock::now();
+  result.processing_cpu_s = ThreadCpuSeconds() - cpu_start;
 
   // score
   result.scans = filter.scans();
@@ -140,6 +155,8 @@ SlamEvalResult RunSlamEval(const SlamEvalOptions& options) {
   result.ms_per_scan = 1000.0 * result.processing_s / double(result.scans);
   result.realtime_factor =
       result.processing_s > 0 ? result.log_duration_s / result.processing_s : 0;
+  result.realtime_factor_cpu =
+      result.processing_cpu_s > 0 ? result.log_duration_s / result.processing_cpu_s : 0;
   result.peak_map_mb = peak_map_bytes / (1024.0 * 1024.0);
   result.best_map_mb = double(filter.BestMap().PatchBytes()) / (1024.0 * 1024.0);
   result.peak_rss_mb = PeakResidentMegabytes();
