@@ -441,8 +441,9 @@ QWidget* PropertiesPanel::BuildObstaclePage() {
   waypoint_row_->addWidget(add_waypoint_);
   waypoint_row_->addWidget(remove_waypoint_);
   form->addRow(QString(), waypoint_row_);
-  motion_hint_ =
-      new QLabel(QStringLiteral("Drag the yellow waypoints in the editor to shape the path."));
+  motion_hint_ = new QLabel(
+      QStringLiteral("In the editor: drag the yellow waypoints to shape the path; double-click "
+                     "the path to add one, a waypoint to remove it."));
   motion_hint_->setObjectName("motion_hint");
   motion_hint_->setWordWrap(true);
   motion_hint_->setEnabled(false);
