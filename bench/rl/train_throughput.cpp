@@ -2,7 +2,8 @@
 // trainer configuration, beside a plain sgemm measured in the same process.
 //
 //   rl_train_throughput [--algo rppo|ppo|conv] [--updates N] [--work-us US]
-//                       [--learner-threads T] [--actor-threads T] [--table]
+//                       [--learner-threads T] [--actor-threads T] [--inference-threads T]
+//                       [--table]
 //
 // Prints one JSON object: env_steps_per_s (collection + updates), collect_steps_per_s,
 // learner_gflops, sgemm_gflops (same thread count as the learner) and their ratio.
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   double work_us = 0.0;
   int learner_threads = TrainerOptions{}.learner_threads;
   int actor_threads = TrainerOptions{}.actor_threads;
+  int inference_threads = TrainerOptions{}.inference_threads;
   bool table = false;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
@@ -45,6 +47,8 @@ int main(int argc, char** argv) {
       work_us = std::stod(next());
     else if (flag == "--learner-threads")
       learner_threads = std::stoi(next());
+    else if (flag == "--inference-threads")
+      inference_threads = std::stoi(next());
     else if (flag == "--actor-threads")
       actor_threads = std::stoi(next());
     else if (flag == "--table")
@@ -72,6 +76,7 @@ int main(int argc, char** argv) {
   o.network.algo = ParseAlgo(algo);
   o.learner_threads = learner_threads;
   o.actor_threads = actor_threads;
+  o.inference_threads = inference_threads;
   o.total_steps = static_cast<int64_t>(updates + 1) * o.num_envs * o.ppo.rollout_length;
   BrightTargetOptions task;
   task.work_us = work_us;
@@ -90,7 +95,7 @@ int main(int argc, char** argv) {
              u.learner_gflops * (all - o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s);
          total.steps_this_run += o.num_envs * o.ppo.rollout_length;
        }});
-  // batched inference alone, as the actors run it (1 torch thread)
+  // batched inference alone, as the actors run it
   double inference_ms = 0.0;
   {
     internal::Agent agent(o.network, o.ppo, trainer.network_input(), 1);
@@ -99,7 +104,7 @@ int main(int argc, char** argv) {
                               0.5f);
     std::vector<float> states(static_cast<size_t>(o.num_envs) * in.state_size, 0.1f);
     std::vector<float> mean(o.num_envs * 2), value(o.num_envs);
-    internal::Agent::SetThreads(1);
+    internal::Agent::SetThreads(inference_threads);
     agent.Act(images.data(), states.data(), o.num_envs, mean.data(), value.data());
     const int repetitions = 50;
     const auto start = std::chrono::steady_clock::now();
@@ -126,6 +131,7 @@ int main(int argc, char** argv) {
       {"minibatch_size", o.ppo.minibatch_size},
       {"num_minibatches", o.ppo.num_minibatches},
       {"actor_threads", actor_threads},
+      {"inference_threads", inference_threads},
       {"learner_threads", learner_threads},
       {"env_work_us", work_us},
       {"parameters", net.parameters},

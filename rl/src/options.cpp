@@ -70,6 +70,8 @@ void Validate(const TrainerOptions& o) {
         o.actor_threads);
   Check(o.learner_threads >= 1 && o.learner_threads <= 64, "learner_threads", "must be in [1, 64]",
         o.learner_threads);
+  Check(o.inference_threads >= 1 && o.inference_threads <= 64, "inference_threads",
+        "must be in [1, 64]", o.inference_threads);
   Check(o.checkpoint_every_updates >= 1, "checkpoint_every_updates", "must be >= 1",
         o.checkpoint_every_updates);
   const NetworkOptions& n = o.network;
@@ -126,6 +128,7 @@ nlohmann::json ToJson(const TrainerOptions& o) {
       {"num_envs", o.num_envs},
       {"actor_threads", o.actor_threads},
       {"learner_threads", o.learner_threads},
+      {"inference_threads", o.inference_threads},
       {"checkpoint_every_updates", o.checkpoint_every_updates},
       {"run_dir", o.run_dir},
       {"resume", o.resume},
@@ -186,6 +189,7 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
   o.num_envs = static_cast<int>(top.Integer("num_envs", o.num_envs));
   o.actor_threads = static_cast<int>(top.Integer("actor_threads", o.actor_threads));
   o.learner_threads = static_cast<int>(top.Integer("learner_threads", o.learner_threads));
+  o.inference_threads = static_cast<int>(top.Integer("inference_threads", o.inference_threads));
   o.checkpoint_every_updates =
       static_cast<int>(top.Integer("checkpoint_every_updates", o.checkpoint_every_updates));
   o.run_dir = top.String("run_dir", o.run_dir);

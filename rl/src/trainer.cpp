@@ -312,7 +312,7 @@ RunSummary Trainer::Impl::Run() {
     }
 
     // collect: one batched inference per step, the envs stepped in parallel
-    internal::Agent::SetThreads(1);
+    internal::Agent::SetThreads(options.inference_threads);
     const auto collect_start = Clock::now();
     const std::array<float, 2> log_std = agent->log_std();
     const float stddev[2] = {std::exp(log_std[0]), std::exp(log_std[1])};
@@ -433,7 +433,6 @@ RunSummary Trainer::Impl::Run() {
     const auto update_start = Clock::now();
     const internal::LearnerStats learned = agent->Update(view, schedule, rng);
     const double update_seconds = SecondsSince(update_start);
-    internal::Agent::SetThreads(1);
 
     // bookkeeping
     UpdateStats u;
@@ -511,6 +510,7 @@ Trainer::Trainer(const TrainerOptions& options_in, EnvFactory make_env, TrainerC
       merged.total_steps = im.options.total_steps;
       merged.actor_threads = im.options.actor_threads;
       merged.learner_threads = im.options.learner_threads;
+      merged.inference_threads = im.options.inference_threads;
       merged.checkpoint_every_updates = im.options.checkpoint_every_updates;
       merged.run_dir = im.options.run_dir;
       merged.resume = true;

@@ -103,6 +103,9 @@ struct TrainerOptions {
   int num_envs = 8;               ///< environments stepped together, one simulator each
   int actor_threads = 2;          ///< threads stepping the envs (the calling thread is one of them)
   int learner_threads = 2;        ///< torch threads during updates (actors are idle then)
+  /// torch threads for the batched inference while collecting (the env workers wait then);
+  /// 1 is safe, 2 can help on an otherwise idle machine
+  int inference_threads = 1;
   int checkpoint_every_updates =
       10;               ///< write run_dir/checkpoint.ckpt every N updates (and on stop)
   std::string run_dir;  ///< folder for checkpoint and CSVs; empty: write nothing

@@ -15,8 +15,8 @@
 /// The PPO/RPPO trainer (the paper's Algorithm 1) over N environments.
 ///
 /// One update: every env takes `rollout_length` steps (one batched inference per step, the
-/// envs stepped in parallel by `actor_threads` threads, torch on 1 thread), GAE is computed,
-/// then the learner (torch on `learner_threads` threads, the actors idle) takes
+/// envs stepped in parallel by `actor_threads` threads, torch on `inference_threads`), GAE is
+/// computed, then the learner (torch on `learner_threads` threads, the actors idle) takes
 /// `num_minibatches` gradient steps on minibatches drawn with repetition from the K stored
 /// samples (or `epochs` passes), with ε and the learning rate decaying linearly over
 /// `total_steps`.
