@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
+export CCACHE_BASEDIR="$PWD"
 cmake --preset release
 cmake --build --preset release
 exec build/release/app/asl-studio "$@"

@@ -5,6 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 export QT_QPA_PLATFORM=offscreen
+# ccache: paths relative to the checkout, so a fresh clone in another folder still hits the cache
+export CCACHE_BASEDIR="$PWD"
 cmake --preset ci
 cmake --build --preset ci
 ctest --preset ci "$@"
