@@ -34,19 +34,7 @@ int RunEval(Arguments& arguments) {
   const std::optional<std::string> csv_path = arguments.Optional("--csv");
 
   std::unique_ptr<rl::Policy> policy = rl::Policy::Load(policy_path);
-  // the env as the policy was trained: its run.json when beside the checkpoint, else what the
-  // checkpoint's observation layout implies
-  rl::ExplorationEnvOptions env_options;
-  const std::filesystem::path run_dir = policy_path.parent_path();
-  if (std::filesystem::exists(run_dir / rl::ExplorationRun::kFileName)) {
-    env_options = rl::LoadExplorationRun(run_dir).env;
-  } else {
-    const rl::ObservationSpec spec = policy->env_spec();
-    env_options.use_depth = spec.channels == 4;
-    env_options.include_state = spec.state_size > 0;
-    env_options.camera.width = spec.width;
-    env_options.camera.height = spec.height;
-  }
+  rl::ExplorationEnvOptions env_options = rl::EnvOptionsForPolicy(*policy, policy_path);
   ReadEnvFlags(arguments, env_options);
   arguments.Finish();
   env_options.simulator.seed = seed;

@@ -29,17 +29,7 @@ int RunExplore(Arguments& arguments) {
   options.coverage_patience_s = arguments.Number("--patience", options.coverage_patience_s);
 
   std::unique_ptr<rl::Policy> policy = rl::Policy::Load(policy_path);
-  // the env as the policy was trained (its run.json, when the checkpoint sits in a run folder)
-  const std::filesystem::path run_dir = policy_path.parent_path();
-  if (std::filesystem::exists(run_dir / rl::ExplorationRun::kFileName)) {
-    options.env = rl::LoadExplorationRun(run_dir).env;
-  } else {
-    const rl::ObservationSpec spec = policy->env_spec();
-    options.env.use_depth = spec.channels == 4;
-    options.env.include_state = spec.state_size > 0;
-    options.env.camera.width = spec.width;
-    options.env.camera.height = spec.height;
-  }
+  options.env = rl::EnvOptionsForPolicy(*policy, policy_path);
   ReadEnvFlags(arguments, options.env);
   arguments.Finish();
 

@@ -100,4 +100,19 @@ ExplorationRun LoadExplorationRun(const std::filesystem::path& run_dir) {
   return run;
 }
 
+ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,
+                                          const std::filesystem::path& checkpoint) {
+  const std::filesystem::path run_dir = checkpoint.parent_path();
+  if (std::filesystem::exists(run_dir / ExplorationRun::kFileName)) {
+    return LoadExplorationRun(run_dir).env;
+  }
+  ExplorationEnvOptions options;
+  const ObservationSpec spec = policy.env_spec();
+  options.use_depth = spec.channels == 4;
+  options.include_state = spec.state_size > 0;
+  options.camera.width = spec.width;
+  options.camera.height = spec.height;
+  return options;
+}
+
 }  // namespace asl::rl

@@ -7,6 +7,7 @@
 
 #include "rl/exploration_env.h"
 #include "rl/options.h"
+#include "rl/policy.h"
 
 /// @file
 /// A training run of the exploration task as one value: which world, how the env is set up,
@@ -37,5 +38,10 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
 void SaveExplorationRun(const std::filesystem::path& run_dir, const ExplorationRun& run);
 /// Reads `<run_dir>/run.json`. @throws InputError naming the file and the field.
 ExplorationRun LoadExplorationRun(const std::filesystem::path& run_dir);
+
+/// The env options a policy was trained with: from the run.json beside `checkpoint` when there
+/// is one, else what the policy's observation layout implies (depth, state, camera size).
+ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,
+                                          const std::filesystem::path& checkpoint);
 
 }  // namespace asl::rl
