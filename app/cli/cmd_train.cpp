@@ -32,6 +32,8 @@ const char* const kTrainUsage =
     "  --seed S                 seed of the run (default 1)\n"
     "  --envs N                 environments stepped together (default 8)\n"
     "  --checkpoint-every N     updates between checkpoints (default 10)\n"
+    "  --actor-threads N        threads stepping the envs (default 2; --config, resume: theirs)\n"
+    "  --learner-threads N      torch threads in updates (default 2; --config, resume: theirs)\n"
     "  --config FILE            trainer options as JSON (see rl/options.h), strict\n";
 
 const char* const kFinetuneExtraUsage =
@@ -92,9 +94,25 @@ int RunTraining(Arguments& arguments, bool finetune) {
                      ": --steps is required and must be > 0 (e.g. --steps 500000)");
   }
   run.trainer.total_steps = steps;
-  run.trainer.seed =
-      static_cast<uint64_t>(arguments.Integer("--seed", static_cast<long long>(run.trainer.seed)));
-  run.trainer.num_envs = static_cast<int>(arguments.Integer("--envs", run.trainer.num_envs));
+  // the seed and the env count are part of a run's identity: a resume takes them from the
+  // checkpoint (the trainer ignores new values), so refuse a change instead of writing a
+  // run.json that disagrees with the checkpoint
+  const long long seed = arguments.Integer("--seed", static_cast<long long>(run.trainer.seed));
+  const long long envs = arguments.Integer("--envs", run.trainer.num_envs);
+  if (have_run &&
+      (static_cast<uint64_t>(seed) != run.trainer.seed || envs != run.trainer.num_envs)) {
+    throw InputError("asl " + arguments.command() + ": " + out.string() + " was started with " +
+                     "--seed " + std::to_string(run.trainer.seed) + " --envs " +
+                     std::to_string(run.trainer.num_envs) +
+                     "; drop --seed and --envs to resume it, or start a new --out");
+  }
+  run.trainer.seed = static_cast<uint64_t>(seed);
+  run.trainer.num_envs = static_cast<int>(envs);
+  // threads are not part of the run's identity: a resume may use other counts
+  run.trainer.actor_threads =
+      static_cast<int>(arguments.Integer("--actor-threads", run.trainer.actor_threads));
+  run.trainer.learner_threads =
+      static_cast<int>(arguments.Integer("--learner-threads", run.trainer.learner_threads));
   run.trainer.checkpoint_every_updates = static_cast<int>(
       arguments.Integer("--checkpoint-every", run.trainer.checkpoint_every_updates));
   run.trainer.run_dir = out.string();
