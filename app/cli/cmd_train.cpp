@@ -129,6 +129,12 @@ int RunTraining(Arguments& arguments, bool finetune) {
       if (!have_run) {
         run.trainer.network = source.options.network;
         run.trainer.observation = source.options.observation;
+        // the env as the source was trained (drive model, control period, reward, noise) when
+        // its run.json sits beside the checkpoint; the env flags below still override it
+        const std::filesystem::path source_dir = std::filesystem::path(*from).parent_path();
+        if (std::filesystem::exists(source_dir / rl::ExplorationRun::kFileName)) {
+          run.env = rl::LoadExplorationRun(source_dir).env;
+        }
         run.env.use_depth = source.env_channels == 4;
         run.env.include_state = source.input.state_size > 0;
         run.env.camera.width = source.input.width;
