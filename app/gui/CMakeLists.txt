@@ -30,6 +30,23 @@ qt_add_library(asl_gui STATIC
   world_view.h
 )
 add_library(asl::gui ALIAS asl_gui)
+# the live parts (Active SLAM worker, map / camera / plot panels) need app_core (rl, mapping)
+if(TARGET asl::app_core)
+  target_sources(asl_gui PRIVATE
+    ../core/active_slam_worker.cpp
+    ../core/active_slam_worker.h
+    camera_panel.cpp
+    camera_panel.h
+    live_controller.cpp
+    live_controller.h
+    map_panel.cpp
+    map_panel.h
+    plots/plot_widget.cpp
+    plots/plot_widget.h
+  )
+  target_link_libraries(asl_gui PUBLIC asl::app_core)
+  target_compile_definitions(asl_gui PUBLIC ASL_GUI_LIVE=1)
+endif()
 target_include_directories(asl_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(asl_gui PRIVATE ASL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(asl_gui PUBLIC asl::common asl::sim Qt6::Widgets Qt6::Svg)

@@ -10,6 +10,11 @@
 #include <cstring>
 
 #include "app/gui/about.h"
+#ifdef ASL_GUI_LIVE
+#include <QElapsedTimer>
+
+#include "app/gui/live_controller.h"
+#endif
 #include "app/gui/main_window.h"
 #include "app/gui/screenshots.h"
 #include "app/gui/world_document.h"
@@ -65,6 +70,23 @@ int main(int argc, char** argv) {
       asl::app::WorldDocument* document = window.document();
       document->Load(parser.value(world_option));
       asl::app::SelectShowcaseItem(window);
+#ifdef ASL_GUI_LIVE
+      // the live panels with content: 12 simulated seconds of teleop (a gentle left curve),
+      // as fast as possible
+      asl::app::LiveOptions live_options;
+      live_options.real_time = false;
+      auto* live = new asl::app::LiveController(&window, live_options);
+      if (live->StartSession(QString())) {
+        live->SetTeleopCommand(0.25, 0.35);
+        QElapsedTimer waited;
+        waited.start();
+        while ((live->latest_frame() == nullptr || live->latest_frame()->time_s < 12.0) &&
+               waited.elapsed() < 120000) {
+          QApplication::processEvents(QEventLoop::AllEvents, 50);
+        }
+        live->StopSession();
+      }
+#endif
       for (const QString& file :
            asl::app::WriteScreenshots(window, parser.value(screenshots_option))) {
         std::printf("%s\n", file.toLocal8Bit().constData());
@@ -77,6 +99,9 @@ int main(int argc, char** argv) {
   }
 
   asl::app::MainWindow window;
+#ifdef ASL_GUI_LIVE
+  new asl::app::LiveController(&window);  // a child of the window
+#endif
   window.show();
   const QStringList files = parser.positionalArguments();
   if (!files.isEmpty()) {

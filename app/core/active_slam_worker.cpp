@@ -1,0 +1,137 @@
+#include "app/core/active_slam_worker.h"
+
+#include <chrono>
+#include <exception>
+#include <thread>
+
+namespace asl::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+ActiveSlamWorker::ActiveSlamWorker(std::unique_ptr<ActiveSlamSession> session,
+                                   const ActiveSlamWorkerOptions& options)
+    : session_(std::move(session)), options_(options), has_policy_(session_->has_policy()) {
+  qRegisterMetaType<std::shared_ptr<const asl::app::ActiveSlamFrame>>();
+}
+
+ActiveSlamWorker::~ActiveSlamWorker() = default;
+
+void ActiveSlamWorker::SetTeleopCommand(double v_mps, double omega_radps) {
+  teleop_v_mps_ = v_mps;
+  teleop_omega_radps_ = omega_radps;
+}
+
+void ActiveSlamWorker::SetPaused(bool paused) {
+  paused_ = paused;
+  wake_.notify_all();
+}
+
+void ActiveSlamWorker::RequestStop() {
+  stop_ = true;
+  wake_.notify_all();
+}
+
+void ActiveSlamWorker::RequestExport(const QString& folder) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    export_folder_ = folder;
+  }
+  wake_.notify_all();
+}
+
+void ActiveSlamWorker::ServeExport() {
+  std::optional<QString> folder;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    folder.swap(export_folder_);
+  }
+  if (!folder) return;
+  try {
+    session_->WriteOutputs(folder->toStdString());
+    emit Exported(*folder, QString());
+  } catch (const std::exception& error) {
+    emit Exported(*folder, QString::fromStdString(error.what()));
+  }
+}
+
+void ActiveSlamWorker::Publish(double steps_per_s) {
+  auto frame = std::make_shared<ActiveSlamFrame>();
+  const std::vector<ActiveSlamStep>& steps = session_->steps();
+  frame->time_s = steps.empty() ? 0.0 : steps.back().time_s;
+  frame->step_count = static_cast<int>(steps.size());
+  frame->steps_per_s = steps_per_s;
+  frame->map = session_->Map();
+  frame->true_trajectory.reserve(steps.size());
+  for (const ActiveSlamStep& step : steps) frame->true_trajectory.push_back(step.X_WR);
+  frame->new_steps.assign(steps.begin() + static_cast<std::ptrdiff_t>(published_steps_),
+                          steps.end());
+  published_steps_ = steps.size();
+  frame->camera = session_->env().last_image();
+  frame->scan = session_->last_scan();
+  frame->X_WR = session_->env().simulator().robot_pose();
+  frame->done = session_->done();
+  frame->stop_reason = session_->stop_reason();
+  emit FrameReady(std::move(frame));
+}
+
+void ActiveSlamWorker::Run() {
+  try {
+    Publish(0.0);
+    const Clock::time_point start = Clock::now();
+    double sim_at_start_s = 0.0;  // simulated time when pacing (re)started
+    Clock::time_point pace_start = start;
+    Clock::time_point last_frame = start;
+    int steps_since_rate = 0;
+    Clock::time_point rate_start = start;
+    double steps_per_s = 0.0;
+    bool was_paused = false;
+    while (!stop_) {
+      ServeExport();
+      if (paused_ || session_->done()) {
+        if (!was_paused) Publish(0.0);
+        was_paused = true;
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait_for(lock, std::chrono::milliseconds(50), [this] {
+          return stop_ || export_folder_.has_value() || (!paused_ && !session_->done());
+        });
+        continue;
+      }
+      if (was_paused) {
+        was_paused = false;
+        pace_start = Clock::now();
+        sim_at_start_s = session_->steps().empty() ? 0.0 : session_->steps().back().time_s;
+      }
+      const ActiveSlamStep step =
+          has_policy_ ? session_->Step()
+                      : session_->Step(sim::VelocityCommand{teleop_v_mps_, teleop_omega_radps_});
+      ++steps_since_rate;
+      const double rate_window_s = SecondsSince(rate_start);
+      if (rate_window_s >= 0.5) {
+        steps_per_s = steps_since_rate / rate_window_s;
+        steps_since_rate = 0;
+        rate_start = Clock::now();
+      }
+      if (options_.real_time) {
+        const double ahead_s = (step.time_s - sim_at_start_s) - SecondsSince(pace_start);
+        if (ahead_s > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(ahead_s));
+      }
+      if (SecondsSince(last_frame) >= options_.frame_period_s || session_->done()) {
+        Publish(steps_per_s);
+        last_frame = Clock::now();
+      }
+    }
+    ServeExport();
+  } catch (const std::exception& error) {
+    emit Failed(QString::fromStdString(error.what()));
+  }
+  emit Finished();
+}
+
+}  // namespace asl::app

@@ -1,0 +1,358 @@
+#include "app/gui/live_controller.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QKeyEvent>
+#include <QMenu>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <QThread>
+#include <QVBoxLayout>
+#include <exception>
+#include <filesystem>
+
+#include "app/gui/camera_panel.h"
+#include "app/gui/main_window.h"
+#include "app/gui/map_panel.h"
+#include "app/gui/plots/plot_widget.h"
+#include "app/gui/world_document.h"
+#include "common/error.h"
+#include "rl/exploration_run.h"
+#include "rl/policy.h"
+#include "sim/robot_model.h"
+
+namespace asl::app {
+namespace {
+
+LivePrompts WithDefaults(LivePrompts prompts) {
+  if (!prompts.ask_checkpoint) {
+    prompts.ask_checkpoint = [](QWidget* parent) {
+      return QFileDialog::getOpenFileName(parent, QStringLiteral("Policy checkpoint to run"),
+                                          QString(), QStringLiteral("Checkpoints (*.pt);;All (*)"));
+    };
+  }
+  if (!prompts.ask_export_folder) {
+    prompts.ask_export_folder = [](QWidget* parent) {
+      return QFileDialog::getExistingDirectory(parent, QStringLiteral("Export into folder"));
+    };
+  }
+  if (!prompts.show_error) {
+    prompts.show_error = [](QWidget* parent, const QString& title, const QString& message) {
+      QMessageBox::warning(parent, title, message);
+    };
+  }
+  return prompts;
+}
+
+}  // namespace
+
+LiveController::LiveController(MainWindow* window, const LiveOptions& options, LivePrompts prompts)
+    : QObject(window), window_(window), options_(options), prompts_(WithDefaults(prompts)) {
+  CreatePanels();
+  CreateActions();
+  frame_timer_.setInterval(options_.frame_interval_ms);
+  connect(&frame_timer_, &QTimer::timeout, this, &LiveController::DrawLatest);
+  window_->installEventFilter(this);
+  // the arrow keys reach whichever widget has focus: watch them application-wide
+  qApp->installEventFilter(this);
+  UpdateActions();
+}
+
+LiveController::~LiveController() {
+  qApp->removeEventFilter(this);
+  // the window and the panels may already be gone (the controller is the window's child):
+  // only stop and join the worker
+  if (thread_ != nullptr) {
+    worker_->RequestStop();
+    thread_->wait();
+    delete thread_;
+  }
+}
+
+void LiveController::CreatePanels() {
+  map_panel_ = new MapPanel;
+  map_panel_->setObjectName("map_panel");
+  window_->AddPanel(QStringLiteral("map"), QStringLiteral("Occupancy map"), map_panel_,
+                    Qt::RightDockWidgetArea);
+  camera_panel_ = new CameraPanel;
+  camera_panel_->setObjectName("camera_panel");
+  window_->AddPanel(QStringLiteral("camera"), QStringLiteral("Camera and lidar"), camera_panel_,
+                    Qt::BottomDockWidgetArea);
+  auto* velocity = new QWidget;
+  auto* layout = new QVBoxLayout(velocity);
+  layout->setContentsMargins(0, 0, 0, 0);
+  linear_plot_ = new PlotWidget(QStringLiteral("Linear velocity"), QStringLiteral("time (s)"),
+                                QStringLiteral("v (m/s)"));
+  linear_plot_->AddSeries(QStringLiteral("v"), QColor(30, 110, 220));
+  angular_plot_ = new PlotWidget(QStringLiteral("Angular velocity"), QStringLiteral("time (s)"),
+                                 QStringLiteral("ω (rad/s)"));
+  angular_plot_->AddSeries(QStringLiteral("omega"), QColor(220, 90, 30));
+  layout->addWidget(linear_plot_);
+  layout->addWidget(angular_plot_);
+  window_->AddPanel(QStringLiteral("velocity"), QStringLiteral("Velocities"), velocity,
+                    Qt::BottomDockWidgetArea);
+}
+
+void LiveController::CreateActions() {
+  QMenu* menu = window_->ActionsMenu();
+  run_action_ = menu->addAction(QStringLiteral("Run &Active SLAM…"));
+  run_action_->setObjectName("action_run_active_slam");
+  run_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  run_action_->setStatusTip(QStringLiteral("The policy drives the robot, the SLAM maps"));
+  connect(run_action_, &QAction::triggered, this, [this] {
+    QString checkpoint = DefaultCheckpoint();
+    if (checkpoint.isEmpty()) checkpoint = prompts_.ask_checkpoint(window_);
+    if (!checkpoint.isEmpty()) StartSession(checkpoint);
+  });
+  teleop_action_ = menu->addAction(QStringLiteral("&Teleop"));
+  teleop_action_->setObjectName("action_teleop");
+  teleop_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
+  teleop_action_->setStatusTip(
+      QStringLiteral("Drive the robot with the arrow keys; the SLAM maps"));
+  connect(teleop_action_, &QAction::triggered, this, [this] { StartSession(QString()); });
+  pause_action_ = menu->addAction(QStringLiteral("&Pause"));
+  pause_action_->setObjectName("action_pause");
+  pause_action_->setCheckable(true);
+  pause_action_->setShortcut(QKeySequence(Qt::Key_F6));
+  connect(pause_action_, &QAction::toggled, this, &LiveController::SetPaused);
+  stop_action_ = menu->addAction(QStringLiteral("&Stop"));
+  stop_action_->setObjectName("action_stop");
+  stop_action_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
+  connect(stop_action_, &QAction::triggered, this, &LiveController::StopSession);
+  real_time_action_ = menu->addAction(QStringLiteral("Real &time"));
+  real_time_action_->setObjectName("action_real_time");
+  real_time_action_->setCheckable(true);
+  real_time_action_->setChecked(options_.real_time);
+  real_time_action_->setStatusTip(
+      QStringLiteral("Simulate in real time (off: as fast as possible); applies to the next run"));
+  menu->addSeparator();
+  export_map_action_ = menu->addAction(QStringLiteral("Export &map…"));
+  export_map_action_->setObjectName("action_export_map");
+  export_map_action_->setStatusTip(
+      QStringLiteral("map.pgm + map.yaml, map.png, trajectories, velocities and metrics"));
+  connect(export_map_action_, &QAction::triggered, this, [this] {
+    const QString folder = prompts_.ask_export_folder(window_);
+    if (!folder.isEmpty()) ExportMap(folder);
+  });
+  export_plots_action_ = menu->addAction(QStringLiteral("Export &plots…"));
+  export_plots_action_->setObjectName("action_export_plots");
+  export_plots_action_->setStatusTip(QStringLiteral("The velocity plots as PNG and CSV"));
+  connect(export_plots_action_, &QAction::triggered, this, [this] {
+    const QString folder = prompts_.ask_export_folder(window_);
+    if (folder.isEmpty()) return;
+    try {
+      ExportPlots(folder);
+    } catch (const std::exception& error) {
+      prompts_.show_error(window_, QStringLiteral("Export plots"), QString::fromUtf8(error.what()));
+    }
+  });
+  connect(this, &LiveController::ExportFinished, this,
+          [this](const QString& folder, const QString& error) {
+            if (!error.isEmpty()) {
+              prompts_.show_error(window_, QStringLiteral("Export map"), error);
+            } else {
+              window_->statusBar()->showMessage(QStringLiteral("Map exported to %1").arg(folder),
+                                                5000);
+            }
+          });
+}
+
+QString LiveController::DefaultCheckpoint() const {
+  std::error_code error;
+  const std::filesystem::path policies = sim::DefaultAssetsDir() / "policies";
+  for (const auto& entry : std::filesystem::directory_iterator(policies, error)) {
+    if (entry.path().extension() == ".pt") return QString::fromStdString(entry.path().string());
+  }
+  return {};
+}
+
+bool LiveController::StartSession(const QString& checkpoint) {
+  StopSession();
+  std::unique_ptr<ActiveSlamSession> session;
+  try {
+    ActiveSlamOptions options = options_.session;
+    std::unique_ptr<rl::Policy> policy;
+    if (!checkpoint.isEmpty()) {
+      const std::filesystem::path path = checkpoint.toStdString();
+      policy = rl::Policy::Load(path);
+      // the env as the policy was trained (run.json beside the checkpoint), as `asl explore`
+      if (std::filesystem::exists(path.parent_path() / rl::ExplorationRun::kFileName)) {
+        options.env = rl::LoadExplorationRun(path.parent_path()).env;
+      } else {
+        const rl::ObservationSpec spec = policy->env_spec();
+        options.env.use_depth = spec.channels == 4;
+        options.env.include_state = spec.state_size > 0;
+        options.env.camera.width = spec.width;
+        options.env.camera.height = spec.height;
+      }
+    }
+    const sim::RobotModel robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
+    session = std::make_unique<ActiveSlamSession>(window_->document()->spec(), robot,
+                                                  std::move(policy), options);
+  } catch (const std::exception& error) {
+    prompts_.show_error(window_, QStringLiteral("Run Active SLAM"),
+                        QString::fromUtf8(error.what()));
+    return false;
+  }
+
+  map_panel_->Clear();
+  camera_panel_->Clear();
+  linear_plot_->ClearPoints();
+  angular_plot_->ClearPoints();
+  latest_.reset();
+  latest_drawn_ = true;
+  key_up_ = key_down_ = key_left_ = key_right_ = false;
+  worker_ = std::make_unique<ActiveSlamWorker>(
+      std::move(session), ActiveSlamWorkerOptions{.real_time = real_time_action_->isChecked()});
+  ActiveSlamWorker* worker = worker_.get();
+  // the worker keeps GUI-thread affinity; its signals are emitted on the worker thread, so
+  // these connections are queued
+  connect(worker, &ActiveSlamWorker::FrameReady, this, &LiveController::OnFrame);
+  connect(worker, &ActiveSlamWorker::Exported, this, &LiveController::ExportFinished);
+  connect(worker, &ActiveSlamWorker::Failed, this, [this](const QString& message) {
+    prompts_.show_error(window_, QStringLiteral("Active SLAM stopped"), message);
+    emit SessionEnded(message);
+  });
+  thread_ = QThread::create([worker] { worker->Run(); });
+  thread_->setObjectName("active_slam_worker");
+  thread_->start();
+  fps_clock_.start();
+  fps_frames_ = 0;
+  frame_timer_.start();
+  pause_action_->setChecked(false);
+  UpdateActions();
+  return true;
+}
+
+void LiveController::StopSession() {
+  if (thread_ == nullptr) return;
+  worker_->RequestStop();
+  thread_->wait();
+  delete thread_;
+  thread_ = nullptr;
+  // deliver what the worker emitted before it stopped (frames, an export) while it still exists
+  QCoreApplication::sendPostedEvents(this);
+  DrawLatest();
+  frame_timer_.stop();
+  disconnect(worker_.get(), nullptr, this, nullptr);
+  worker_.reset();
+  window_->ClearRunStatus();
+  UpdateActions();
+}
+
+void LiveController::SetPaused(bool paused) {
+  if (worker_ != nullptr) worker_->SetPaused(paused);
+}
+
+void LiveController::SetTeleopCommand(double v_mps, double omega_radps) {
+  if (worker_ != nullptr) worker_->SetTeleopCommand(v_mps, omega_radps);
+}
+
+void LiveController::ExportMap(const QString& folder) {
+  if (worker_ == nullptr) {
+    emit ExportFinished(folder, QStringLiteral("no map to export: start Run ▸ Run Active SLAM or "
+                                               "Teleop first"));
+    return;
+  }
+  worker_->RequestExport(folder);
+}
+
+void LiveController::ExportPlots(const QString& folder) const {
+  if (!QDir().mkpath(folder)) {
+    throw InputError(folder.toStdString() + ": cannot create the export folder");
+  }
+  const QDir dir(folder);
+  linear_plot_->ExportPng(dir.filePath("velocity_linear.png"));
+  linear_plot_->ExportCsv(dir.filePath("velocity_linear.csv"));
+  angular_plot_->ExportPng(dir.filePath("velocity_angular.png"));
+  angular_plot_->ExportCsv(dir.filePath("velocity_angular.csv"));
+}
+
+void LiveController::OnFrame(std::shared_ptr<const ActiveSlamFrame> frame) {
+  // the plots need every step; the panels only the newest frame (drawn by the timer)
+  for (const ActiveSlamStep& step : frame->new_steps) {
+    linear_plot_->Append(0, step.time_s, step.command.v_mps);
+    angular_plot_->Append(0, step.time_s, step.command.omega_radps);
+  }
+  if (frame->done && (latest_ == nullptr || !latest_->done)) {
+    emit SessionEnded(QString::fromStdString(frame->stop_reason));
+  }
+  latest_ = std::move(frame);
+  latest_drawn_ = false;
+}
+
+void LiveController::DrawLatest() {
+  linear_plot_->Refresh();
+  angular_plot_->Refresh();
+  if (latest_ == nullptr || latest_drawn_) return;
+  latest_drawn_ = true;
+  map_panel_->SetMap(latest_->map, latest_->true_trajectory);
+  camera_panel_->SetSensors(latest_->camera, latest_->scan);
+  ++drawn_frames_;
+  ++fps_frames_;
+  if (fps_clock_.elapsed() >= 500) {
+    fps_ = 1000.0 * fps_frames_ / fps_clock_.restart();
+    fps_frames_ = 0;
+  }
+  window_->SetRunStatus(
+      {.sim_time_s = latest_->time_s, .steps_per_s = latest_->steps_per_s, .fps = fps_});
+}
+
+void LiveController::UpdateActions() {
+  const bool active = thread_ != nullptr;
+  pause_action_->setEnabled(active);
+  stop_action_->setEnabled(active);
+  export_map_action_->setEnabled(active);
+}
+
+void LiveController::UpdateTeleopFromKeys() {
+  const double v = options_.teleop_speed_mps * ((key_up_ ? 1 : 0) - (key_down_ ? 1 : 0));
+  const double omega = options_.teleop_turn_radps * ((key_left_ ? 1 : 0) - (key_right_ ? 1 : 0));
+  SetTeleopCommand(v, omega);
+}
+
+bool LiveController::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::Close && watched == window_) {
+    StopSession();  // join the worker before the window goes
+  } else if ((event->type() == QEvent::KeyPress || event->type() == QEvent::KeyRelease ||
+              event->type() == QEvent::ShortcutOverride) &&
+             worker_ != nullptr && !worker_->has_policy() && watched->isWidgetType() &&
+             static_cast<QWidget*>(watched)->window() == window_) {
+    auto* key = static_cast<QKeyEvent*>(event);
+    const bool pressed = event->type() != QEvent::KeyRelease;
+    bool* state = nullptr;
+    switch (key->key()) {
+      case Qt::Key_Up:
+        state = &key_up_;
+        break;
+      case Qt::Key_Down:
+        state = &key_down_;
+        break;
+      case Qt::Key_Left:
+        state = &key_left_;
+        break;
+      case Qt::Key_Right:
+        state = &key_right_;
+        break;
+      default:
+        break;
+    }
+    if (state != nullptr) {
+      if (event->type() == QEvent::ShortcutOverride) {
+        event->accept();  // the arrow keys drive the robot, not the editor
+        return true;
+      }
+      if (!key->isAutoRepeat()) {
+        *state = pressed;
+        UpdateTeleopFromKeys();
+      }
+      return true;
+    }
+  }
+  return QObject::eventFilter(watched, event);
+}
+
+}  // namespace asl::app

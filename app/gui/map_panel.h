@@ -1,0 +1,43 @@
+#pragma once
+
+#include <QImage>
+#include <QWidget>
+#include <vector>
+
+#include "mapping/occupancy_grid.h"
+#include "sim/types.h"
+
+/// @file
+/// The occupancy map panel: the SLAM's map as it grows (free white, occupied black, unknown
+/// grey), the estimated trajectory (red), the true trajectory (blue), the particles (green)
+/// and the robot, fitted into the panel with north up.
+
+namespace asl::app {
+
+/// Draws the latest map snapshot. GUI thread only.
+class MapPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit MapPanel(QWidget* parent = nullptr);
+
+  /// Shows a new map with the true trajectory (world frame, m) and repaints.
+  void SetMap(const mapping::MapSnapshot& map, const std::vector<sim::Pose2>& true_trajectory);
+  /// Forgets the map (a new run starts).
+  void Clear();
+  const mapping::MapSnapshot& map() const { return map_; }
+  /// The map as drawn (one pixel per cell, y up), without trajectories.
+  const QImage& map_image() const { return image_; }
+
+  QSize sizeHint() const override { return {360, 360}; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  mapping::MapSnapshot map_;
+  std::vector<sim::Pose2> true_trajectory_;
+  QImage image_;
+};
+
+}  // namespace asl::app

@@ -1,0 +1,219 @@
+// The live parts driven through the main window: a teleop Active SLAM session on its worker
+// thread feeds the map, camera and velocity panels; Export writes map files that load back;
+// pause, stop, closing the window and a bad checkpoint.
+#include <QKeyEvent>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "app/gui/camera_panel.h"
+#include "app/gui/live_controller.h"
+#include "app/gui/main_window.h"
+#include "app/gui/map_panel.h"
+#include "app/gui/plots/plot_widget.h"
+#include "app/gui/world_view.h"
+#include "mapping/map_io.h"
+
+#include "test_support.h"
+
+namespace asl::app {
+
+using testing::FakePrompts;
+using testing::WorldPath;
+
+class LiveSessionTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void init();
+  void cleanup();
+  void teleopFeedsPanelsAndExportedMapLoadsBack();
+  void arrowKeysDriveTheRobot();
+  void pauseHoldsSimulatedTime();
+  void closingTheWindowStopsAndJoinsTheWorker();
+  void badCheckpointShowsErrorAndStartsNothing();
+
+ private:
+  /// Processes events until the newest frame reached `time_s` of simulated time.
+  bool WaitForSimTime(double time_s);
+
+  std::unique_ptr<QTemporaryDir> folder_;
+  FakePrompts::Record record_;
+  UserPrompts::SaveChoice save_choice_ = UserPrompts::SaveChoice::kDiscard;
+  QString open_path_;
+  QString save_path_;
+  QStringList live_errors_;
+  std::unique_ptr<MainWindow> window_;
+  LiveController* live_ = nullptr;
+};
+
+void LiveSessionTest::init() {
+  folder_ = std::make_unique<QTemporaryDir>();
+  record_ = {};
+  live_errors_.clear();
+  window_ = std::make_unique<MainWindow>(
+      MainWindowOptions{.settings_path = folder_->filePath("settings.ini"),
+                        .restore_layout = false},
+      std::make_unique<FakePrompts>(&record_, &save_choice_, &open_path_, &save_path_));
+  LiveOptions options;
+  options.real_time = false;  // as fast as possible: the test takes seconds
+  LivePrompts prompts;
+  prompts.show_error = [this](QWidget*, const QString& title, const QString& message) {
+    live_errors_ << title + ": " + message;
+  };
+  live_ = new LiveController(window_.get(), options, prompts);
+  window_->resize(1200, 800);
+  window_->show();
+  QVERIFY(window_->OpenWorld(WorldPath("simple")));
+}
+
+void LiveSessionTest::cleanup() {
+  window_.reset();  // the controller (a child) stops and joins its worker
+  live_ = nullptr;
+}
+
+bool LiveSessionTest::WaitForSimTime(double time_s) {
+  QElapsedTimer waited;
+  waited.start();
+  while (waited.elapsed() < 90000) {
+    if (live_->latest_frame() != nullptr && live_->latest_frame()->time_s >= time_s) return true;
+    QTest::qWait(20);
+  }
+  return false;
+}
+
+void LiveSessionTest::teleopFeedsPanelsAndExportedMapLoadsBack() {
+  QVERIFY(live_->StartSession(QString()));
+  QVERIFY(live_->running());
+  live_->SetTeleopCommand(0.2, 0.3);
+  QVERIFY(WaitForSimTime(5.0));
+  live_->SetPaused(true);
+  // the worker publishes a frame when it pauses; wait until two timer ticks drew it
+  QTest::qWait(300);
+  const std::shared_ptr<const ActiveSlamFrame> frame = live_->latest_frame();
+  QVERIFY(frame != nullptr);
+  QVERIFY(frame->time_s >= 5.0);
+  QVERIFY(live_->drawn_frames() >= 2);
+
+  // the map panel shows the SLAM map with its trajectory and particles
+  const mapping::MapSnapshot& map = live_->map_panel()->map();
+  QCOMPARE(map.width, frame->map.width);
+  QCOMPARE(map.height, frame->map.height);
+  int known = 0;
+  for (float p : map.occupancy) known += p >= 0.0f ? 1 : 0;
+  QVERIFY2(known > 2000, qPrintable(QString("only %1 known cells").arg(known)));
+  QVERIFY(map.trajectory.size() >= 5);
+  QVERIFY(!map.particle_poses.empty());
+  QCOMPARE(live_->map_panel()->map_image().width(), map.width);
+  // the robot moved along a left curve: the true trajectory has one pose per step
+  QCOMPARE(static_cast<int>(frame->true_trajectory.size()), frame->step_count);
+  const sim::Pose2 start = frame->true_trajectory.front();
+  const sim::Pose2 end = frame->true_trajectory.back();
+  QVERIFY(std::hypot(end.x - start.x, end.y - start.y) > 0.3);
+
+  // the camera panel shows the camera image at the env's resolution, and the scan
+  const ActiveSlamOptions defaults;
+  QCOMPARE(live_->camera_panel()->rgb_image().width(), defaults.env.camera.width);
+  QCOMPARE(live_->camera_panel()->rgb_image().height(), defaults.env.camera.height);
+  QVERIFY(!live_->camera_panel()->scan().ranges_m.empty());
+
+  // the velocity plots have one point per step, at the commanded (v, ω)
+  const std::vector<QPointF>& v = live_->linear_velocity_plot()->series().at(0).points;
+  const std::vector<QPointF>& w = live_->angular_velocity_plot()->series().at(0).points;
+  QCOMPARE(static_cast<int>(v.size()), frame->step_count);
+  QCOMPARE(static_cast<int>(w.size()), frame->step_count);
+  QVERIFY(std::abs(v.back().x() - frame->time_s) < 1e-9);
+  QVERIFY(std::abs(v.back().y() - 0.2) < 1e-6);
+  QVERIFY(std::abs(w.back().y() - 0.3) < 1e-6);
+
+  // Export writes map files that load back as the map the panel shows
+  const QString out = folder_->filePath("export");
+  QSignalSpy exported(live_, &LiveController::ExportFinished);
+  live_->ExportMap(out);
+  QVERIFY(exported.wait(30000));
+  QCOMPARE(exported.at(0).at(1).toString(), QString());
+  const mapping::TrinaryMap loaded =
+      mapping::ReadPgmYaml(std::filesystem::path(out.toStdString()) / "map.yaml");
+  const mapping::TrinaryMap shown = mapping::ToTrinaryMap(live_->latest_frame()->map);
+  QCOMPARE(loaded.width, shown.width);
+  QCOMPARE(loaded.height, shown.height);
+  QVERIFY(std::abs(loaded.resolution_m - shown.resolution_m) < 1e-9);
+  int same = 0;
+  for (size_t i = 0; i < shown.cells.size(); ++i) same += loaded.cells[i] == shown.cells[i];
+  QVERIFY2(same >= 0.99 * shown.cells.size(),
+           qPrintable(QString("%1 of %2 cells agree").arg(same).arg(shown.cells.size())));
+  QVERIFY(std::filesystem::exists(std::filesystem::path(out.toStdString()) / "map.png"));
+
+  // the plots export as PNG and CSV: a header and one row per point
+  const QString plots = folder_->filePath("plots");
+  live_->ExportPlots(plots);
+  QVERIFY(QImage(plots + "/velocity_linear.png").width() > 0);
+  std::ifstream csv((plots + "/velocity_angular.csv").toStdString());
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  QCOMPARE(rows, 1 + frame->step_count);
+
+  live_->StopSession();
+  QVERIFY(!live_->running());
+  QVERIFY(live_errors_.isEmpty());
+}
+
+void LiveSessionTest::arrowKeysDriveTheRobot() {
+  QVERIFY(live_->StartSession(QString()));
+  window_->view()->setFocus();
+  QTest::keyPress(window_->view(), Qt::Key_Up);
+  QVERIFY(WaitForSimTime(2.0));
+  QTest::qWait(100);
+  const std::vector<QPointF>& v = live_->linear_velocity_plot()->series().at(0).points;
+  QVERIFY(!v.empty());
+  QVERIFY(std::abs(v.back().y() - LiveOptions{}.teleop_speed_mps) < 1e-6);
+  QTest::keyRelease(window_->view(), Qt::Key_Up);
+  QTest::keyPress(window_->view(), Qt::Key_Left);
+  const double t = live_->latest_frame()->time_s;
+  QVERIFY(WaitForSimTime(t + 1.0));
+  QTest::qWait(100);
+  const std::vector<QPointF>& w = live_->angular_velocity_plot()->series().at(0).points;
+  QVERIFY(std::abs(w.back().y() - LiveOptions{}.teleop_turn_radps) < 1e-6);
+  // no key for ↑: v = 0 requested, which the env's action range clips to its minimum speed
+  const rl::ExplorationEnvOptions env;
+  QVERIFY(std::abs(v.back().y() - std::max(0.0, env.v_center_mps - env.v_half_range_mps)) < 1e-6);
+  QTest::keyRelease(window_->view(), Qt::Key_Left);
+  // the editor did not receive the arrow keys (nothing was nudged or edited)
+  QVERIFY(!window_->isWindowModified());
+}
+
+void LiveSessionTest::pauseHoldsSimulatedTime() {
+  QVERIFY(live_->StartSession(QString()));
+  QVERIFY(WaitForSimTime(1.0));
+  live_->SetPaused(true);
+  QTest::qWait(300);
+  const double paused_at_s = live_->latest_frame()->time_s;
+  QTest::qWait(500);
+  QCOMPARE(live_->latest_frame()->time_s, paused_at_s);
+  live_->SetPaused(false);
+  QVERIFY(WaitForSimTime(paused_at_s + 1.0));
+}
+
+void LiveSessionTest::closingTheWindowStopsAndJoinsTheWorker() {
+  QVERIFY(live_->StartSession(QString()));
+  QVERIFY(WaitForSimTime(0.5));
+  QVERIFY(window_->close());
+  QVERIFY(!live_->running());
+}
+
+void LiveSessionTest::badCheckpointShowsErrorAndStartsNothing() {
+  const QString bad = folder_->filePath("missing.pt");
+  QVERIFY(!live_->StartSession(bad));
+  QVERIFY(!live_->running());
+  QCOMPARE(live_errors_.size(), 1);
+  QVERIFY2(live_errors_.front().contains("missing.pt"), qPrintable(live_errors_.front()));
+}
+
+}  // namespace asl::app
+
+QTEST_MAIN(asl::app::LiveSessionTest)
+#include "live_session_test.moc"
