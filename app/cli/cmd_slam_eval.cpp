@@ -20,6 +20,8 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
       int(args.Integer("--proposal-samples", options.slam.proposal_samples));
   options.slam.matcher.refine_iterations =
       int(args.Integer("--refine", options.slam.matcher.refine_iterations));
+  const long long free_check =
+      args.Integer("--free-check", options.slam.matcher.require_free_in_front ? 1 : 0);
   if (auto out = args.Optional("--out")) options.out_dir = *out;
   if (auto noisy = args.Optional("--write-noisy-log")) options.noisy_log_path = *noisy;
   options.map_name = args.String("--map-name", "map", "stem of the map files in --out");
@@ -29,6 +31,9 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
   asl::ThrowUnless(particles >= 1 && particles <= 10000,
                    "asl slam-eval: --particles must be in [1, 10000]");
   asl::ThrowUnless(max_scans >= 0, "asl slam-eval: --max-scans must be >= 0 (0: all)");
+  asl::ThrowUnless(free_check == 0 || free_check == 1,
+                   "asl slam-eval: --free-check must be 0 or 1");
+  options.slam.matcher.require_free_in_front = free_check == 1;
   options.seed = uint64_t(seed);
   options.slam.particles = int(particles);
   options.max_scans = int(max_scans);
@@ -45,6 +50,7 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
                          {"particles", particles},
                          {"proposal_samples", options.slam.proposal_samples},
                          {"refine_iterations", options.slam.matcher.refine_iterations},
+                         {"free_check", options.slam.matcher.require_free_in_front},
                          {"scans", r.scans},
                          {"processed_scans", r.processed_scans},
                          {"resamplings", r.resamplings},
@@ -79,13 +85,15 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
 const bool registered = asl::cli::RegisterCommand({
     .name = "slam-eval",
     .summary = "run the SLAM on a CARMEN log with seeded odometry noise and score it",
-    .usage = "asl slam-eval --log L [--noise default|none|strong] [--seed S] [--particles N]\n"
-             "              [--max-scans N] [--proposal-samples K] [--refine R] [--out DIR]\n"
-             "              [--map-name NAME] [--write-noisy-log F] [--json]\n"
-             "  The log's scan poses are the reference; odometry is made from their increments\n"
-             "  with seeded noise (docs/slam.md). Prints ATE/RPE of SLAM and odometry, ms per\n"
-             "  scan, real-time factor and peak memory; --out writes <name>.pgm/.yaml/.png and\n"
-             "  <name>_trajectory.csv.",
+    .usage =
+        "asl slam-eval --log L [--noise default|none|strong] [--seed S] [--particles N]\n"
+        "              [--max-scans N] [--proposal-samples K] [--refine R] [--free-check 0|1]\n"
+        "              [--out DIR] [--map-name NAME] [--write-noisy-log F] [--json]\n"
+        "  The log's scan poses are the reference; odometry is made from their increments\n"
+        "  with seeded noise (docs/slam.md). Prints ATE/RPE of SLAM and odometry, ms per\n"
+        "  scan, real-time factor and peak memory; --out writes <name>.pgm/.yaml/.png and\n"
+        "  <name>_trajectory.csv. --free-check 1 makes the matcher require the cell in front\n"
+        "  of a matched cell to be free (the paper's rule; off by default, as openslam_gmapping).",
     .run = RunSlamEvalCommand,
 });
 

@@ -32,7 +32,7 @@ inline int FastFloor(float v) {
 // directly, the rest goes through OccupancyGrid::Cell.
 template <typename PerBeam>
 void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const PreparedScan& scan,
-                      int kernel_size, PerBeam&& per_beam) {
+                      const ScanMatcherOptions& options, PerBeam&& per_beam) {
   constexpr int kBits = OccupancyGrid::kPatchBits;
   constexpr int kMask = OccupancyGrid::kPatchMask;
   const float c = float(std::cos(X_WR.theta)), s = float(std::sin(X_WR.theta));
@@ -40,7 +40,8 @@ void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const Prepar
   const float res = float(grid.resolution_m());
   const float inv_res = 1.0f / res;
   const float mean_scale = res / GridCell::kMeanScale;
-  const int k = kernel_size;
+  const int k = options.kernel_size;
+  const bool check_front = options.require_free_in_front;
   const size_t n = scan.hit_x.size();
   for (size_t i = 0; i < n; ++i) {
     const float hx = tx + c * scan.hit_x[i] - s * scan.hit_y[i];
@@ -64,7 +65,7 @@ void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const Prepar
           const GridCell& cell = cells[((cy & kMask) << kBits) | (cx & kMask)];
           if (!IsOccupied(cell)) continue;
           const GridCell& front = cells[(((cy + ofy) & kMask) << kBits) | ((cx + ofx) & kMask)];
-          if (!IsFreeOrUnknown(front)) continue;
+          if (check_front && !IsFreeOrUnknown(front)) continue;
           const float mx = (float(cx) + 0.5f) * res + float(cell.mean_x) * mean_scale;
           const float my = (float(cy) + 0.5f) * res + float(cell.mean_y) * mean_scale;
           const float d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
@@ -79,7 +80,10 @@ void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const Prepar
       for (int cy = ihy - k; cy <= ihy + k; ++cy) {
         for (int cx = ihx - k; cx <= ihx + k; ++cx) {
           const GridCell& cell = grid.Cell(cx, cy);
-          if (!IsOccupied(cell) || !IsFreeOrUnknown(grid.Cell(cx + ofx, cy + ofy))) continue;
+          if (!IsOccupied(cell) ||
+              (check_front && !IsFreeOrUnknown(grid.Cell(cx + ofx, cy + ofy)))) {
+            continue;
+          }
           const float mx = (float(cx) + 0.5f) * res + float(cell.mean_x) * mean_scale;
           const float my = (float(cy) + 0.5f) * res + float(cell.mean_y) * mean_scale;
           const float d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
@@ -129,7 +133,7 @@ double ScanScore(const OccupancyGrid& grid, const Pose2& X_WR, const PreparedSca
                  const ScanMatcherOptions& options) {
   float score = 0.0f;
   const float inv_sigma = float(1.0 / options.sigma);
-  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](float d2, float, float) {
+  ForEachBeamMatch(grid, X_WR, scan, options, [&](float d2, float, float) {
     if (d2 >= 0.0f) score += ExpNegative(d2 * inv_sigma);
   });
   return score;
@@ -141,7 +145,7 @@ ScanLikelihood ScanScoreAndLikelihood(const OccupancyGrid& grid, const Pose2& X_
   const double inv_sigma = 1.0 / options.sigma;
   const double inv_lsigma = 1.0 / options.lsigma;
   const double no_hit = -0.5 * inv_lsigma;
-  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](float d2, float, float) {
+  ForEachBeamMatch(grid, X_WR, scan, options, [&](float d2, float, float) {
     if (d2 >= 0.0f) {
       result.score += ExpNegative(d2 * inv_sigma);
       result.log_likelihood += -d2 * inv_lsigma;
@@ -164,7 +168,7 @@ Pose2 AlignToCellMeans(const OccupancyGrid& grid, const Pose2& X_WR, const Prepa
   wq.reserve(scan.hit_x.size() * 3);
   const float inv_sigma = float(1.0 / options.sigma);
   size_t i = 0;
-  ForEachBeamMatch(grid, X_WR, scan, options.kernel_size, [&](float d2, float mx, float my) {
+  ForEachBeamMatch(grid, X_WR, scan, options, [&](float d2, float mx, float my) {
     const float w = d2 >= 0.0f ? ExpNegative(d2 * inv_sigma) : 0.0f;
     wq.push_back(w);
     wq.push_back(mx);

@@ -50,6 +50,7 @@ GMappingOptions SlamEvalFilterOptions() {
   options.linear_update_m = 0.0;
   options.angular_update_rad = 0.0;
   options.matcher.refine_iterations = 5;
+  options.matcher.require_free_in_front = false;
   return options;
 }
 

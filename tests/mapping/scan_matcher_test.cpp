@@ -98,6 +98,28 @@ TEST(ScanMatcherTest, LikelihoodIsHighestAtTheTruePose) {
   EXPECT_NEAR(empty.log_likelihood, -0.5 / options.lsigma * double(prepared.hit_x.size()), 1e-6);
 }
 
+TEST(ScanMatcherTest, FreeInFrontRuleRejectsTheBackOfAThickWall) {
+  // a wall two cells thick (columns 20 and 21); a beam from the left ends in column 21, whose
+  // cell in front along the beam (column 20) is occupied
+  OccupancyGrid grid(0.05);
+  for (int iy = 0; iy < 10; ++iy) {
+    for (int ix : {20, 21}) grid.AddHit(ix, iy, grid.CellCenter(ix, iy));
+  }
+  const Eigen::Vector2d end = grid.CellCenter(21, 5);
+  const Pose2 robot{0.3, end.y(), 0.0};
+  LaserScan scan;
+  scan.ranges_m = {float(end.x() - robot.x)};
+  ScanMatcherOptions options;
+  options.kernel_size = 0;  // only the endpoint's own cell
+  const PreparedScan prepared = PrepareScan(scan, {}, 80.0, options, grid.resolution_m());
+  ASSERT_EQ(prepared.hit_x.size(), 1u);
+  EXPECT_EQ(ScanScore(grid, robot, prepared, options), 0.0);
+  EXPECT_EQ(ScanScoreAndLikelihood(grid, robot, prepared, options).matched_beams, 0);
+  options.require_free_in_front = false;  // openslam_gmapping's effective behaviour
+  EXPECT_NEAR(ScanScore(grid, robot, prepared, options), 1.0, 1e-4);
+  EXPECT_EQ(ScanScoreAndLikelihood(grid, robot, prepared, options).matched_beams, 1);
+}
+
 TEST(ScanMatcherTest, PrepareScanDropsNoReturnAndSkipsBeams) {
   LaserScan scan;
   scan.angle_min_rad = 0.0f;

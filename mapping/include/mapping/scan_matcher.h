@@ -23,6 +23,10 @@ struct ScanMatcherOptions {
   double lsigma = 0.075;       ///< beam likelihood: log p += -d²/lsigma (m²)
   int lskip = 0;               ///< use every (lskip+1)-th beam for matching and likelihood
   double max_urange_m = 80.0;  ///< beams at least this long are not matched (m)
+  /// Require the cell √2 cells in front of a matched cell (along the beam) to be free or
+  /// unknown. The paper's rule; openslam_gmapping computes that offset with world2map() of a
+  /// relative point, which adds the map's half size, so in practice its test always passes.
+  bool require_free_in_front = true;
   /// Sub-cell refinement after the hill climbing: this many rounds of weighted point-to-point
   /// alignment of the endpoints to the matched cell means (kept only when the score rises).
   /// 0 is GMapping's matcher.

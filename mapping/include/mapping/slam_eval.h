@@ -32,7 +32,9 @@ std::vector<Pose2> MakeNoisyOdometry(const std::vector<Pose2>& reference, Odomet
 /// The filter settings of the evaluation: ROS defaults, but every scan is processed
 /// (linear_update 0, angular_update 0), as in the GMapping runs we compare against, and the
 /// matcher's sub-cell refinement is on (5 rounds; on Intel seeds 1 and 2 it lowered ATE from
-/// 0.123 / 0.148 m to 0.096 / 0.124 m and RPE over 1 m from 0.078 / 0.073 to 0.062 / 0.067 m).
+/// 0.123 / 0.148 m to 0.096 / 0.124 m and RPE over 1 m from 0.078 / 0.073 to 0.062 / 0.067 m),
+/// and the free-in-front rule is off, as it is in effect in openslam_gmapping (Intel seeds
+/// 1 / 2 / 3: ATE 0.096 / 0.124 / 0.111 m with it, 0.078 / 0.057 / 0.078 m without).
 GMappingOptions SlamEvalFilterOptions();
 
 struct SlamEvalOptions {
