@@ -35,6 +35,8 @@ if(TARGET asl::app_core)
   target_sources(asl_gui PRIVATE
     ../core/active_slam_worker.cpp
     ../core/active_slam_worker.h
+    ../core/training_worker.cpp
+    ../core/training_worker.h
     camera_panel.cpp
     camera_panel.h
     live_controller.cpp
@@ -43,6 +45,8 @@ if(TARGET asl::app_core)
     map_panel.h
     plots/plot_widget.cpp
     plots/plot_widget.h
+    train_controller.cpp
+    train_controller.h
   )
   target_link_libraries(asl_gui PUBLIC asl::app_core)
   target_compile_definitions(asl_gui PUBLIC ASL_GUI_LIVE=1)

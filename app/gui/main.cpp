@@ -14,6 +14,7 @@
 #include <QElapsedTimer>
 
 #include "app/gui/live_controller.h"
+#include "app/gui/train_controller.h"
 #endif
 #include "app/gui/main_window.h"
 #include "app/gui/screenshots.h"
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
       // as fast as possible
       asl::app::LiveOptions live_options;
       live_options.real_time = false;
+      new asl::app::TrainController(&window);
       auto* live = new asl::app::LiveController(&window, live_options);
       if (live->StartSession(QString())) {
         live->SetTeleopCommand(0.25, 0.35);
@@ -100,7 +102,8 @@ int main(int argc, char** argv) {
 
   asl::app::MainWindow window;
 #ifdef ASL_GUI_LIVE
-  new asl::app::LiveController(&window);  // a child of the window
+  new asl::app::LiveController(&window);  // children of the window
+  new asl::app::TrainController(&window);
 #endif
   window.show();
   const QStringList files = parser.positionalArguments();

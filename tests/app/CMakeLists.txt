@@ -18,6 +18,7 @@ asl_add_qt_test(world_editor_test)
 asl_add_qt_test(main_window_test)
 if(TARGET asl::app_core)
   asl_add_qt_test(live_session_test)
+  asl_add_qt_test(train_test)
 endif()
 
 # app/core (no Qt): the Active SLAM session and map scoring, as GoogleTest.
