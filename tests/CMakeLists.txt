@@ -1,5 +1,5 @@
 # One folder of tests per library: tests/<lib>/<unit>_test.cpp.
-foreach(suite common sim mapping rl app)
+foreach(suite common sim mapping rl app fuzz cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
     if(suite STREQUAL "rl" AND NOT ASL_BUILD_RL)
       continue()

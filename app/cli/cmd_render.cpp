@@ -25,6 +25,15 @@ std::filesystem::path DepthPath(const std::filesystem::path& rgb_path) {
   return depth;
 }
 
+// Fails before anything is drawn or written when `path`'s folder is missing, so that one bad
+// output path never leaves the other outputs behind.
+void RequireOutputFolder(const std::filesystem::path& path, const std::string& flag) {
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+  asl::ThrowUnless(std::filesystem::is_directory(folder),
+                   path.string() + ": cannot write " + flag + ": folder '" + folder.string() +
+                       "' does not exist or is not a folder (create it first)");
+}
+
 int RunRenderCommand(asl::cli::Arguments& args) {
   const std::filesystem::path world_path = args.String("--world", "a world file (JSON)");
   const std::vector<double> pose = args.Numbers("--pose", 3);
@@ -44,6 +53,8 @@ int RunRenderCommand(asl::cli::Arguments& args) {
   asl::ThrowUnless(std::isfinite(pose[0]) && std::isfinite(pose[1]) && std::isfinite(pose[2]),
                    "asl render: --pose x,y,theta must be finite (m, m, rad)");
   asl::ThrowUnless(std::isfinite(time_s), "asl render: --time must be finite (s)");
+  RequireOutputFolder(out, "--out");
+  if (ground_truth_path) RequireOutputFolder(*ground_truth_path, "--ground-truth");
 
   const asl::sim::WorldSpec world = asl::sim::LoadWorld(world_path);
   const asl::sim::RobotModel robot = asl::sim::LoadRobotModel(
@@ -80,15 +91,10 @@ int RunRenderCommand(asl::cli::Arguments& args) {
   const double render_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-  // write
-  const std::filesystem::path depth_path = DepthPath(out);
-  asl::sim::WriteRgbPng(out, image);
-  asl::sim::WriteDepthPng(depth_path, image,
-                          depth_format == "mm16" ? asl::sim::DepthPngFormat::kMillimetres16
-                                                 : asl::sim::DepthPngFormat::kGray8,
-                          max_depth_m);
-  // the ground truth as an image: occupied black, reachable white, the rest gray; north up
+  // the ground truth as an image: occupied black, reachable white, the rest gray; north up.
+  // Computed before anything is written: a world with no free spawn fails here, leaving no files.
   size_t reachable_cells = 0;
+  std::string ground_truth_png;
   if (ground_truth_path) {
     const asl::sim::GroundTruthGrid grid = asl::sim::ComputeGroundTruth(world);
     std::vector<uint16_t> samples(static_cast<size_t>(grid.width) * grid.height);
@@ -100,9 +106,17 @@ int RunRenderCommand(asl::cli::Arguments& args) {
       }
     }
     reachable_cells = grid.ReachableCount();
-    asl::WriteFileAtomically(*ground_truth_path,
-                             asl::sim::EncodePng(grid.width, grid.height, 1, 8, samples));
+    ground_truth_png = asl::sim::EncodePng(grid.width, grid.height, 1, 8, samples);
   }
+
+  // write
+  const std::filesystem::path depth_path = DepthPath(out);
+  asl::sim::WriteRgbPng(out, image);
+  asl::sim::WriteDepthPng(depth_path, image,
+                          depth_format == "mm16" ? asl::sim::DepthPngFormat::kMillimetres16
+                                                 : asl::sim::DepthPngFormat::kGray8,
+                          max_depth_m);
+  if (ground_truth_path) asl::WriteFileAtomically(*ground_truth_path, ground_truth_png);
 
   size_t valid = 0;
   for (float d : image.depth_m) valid += (std::isfinite(d) && d > 0.0f) ? 1 : 0;

@@ -180,6 +180,10 @@ nlohmann::json ParseJsonText(std::string_view text, const std::string& source) {
     if (colon != std::string::npos) what = what.substr(colon);
     throw InputError(source + ": line " + std::to_string(line) + ", column " +
                      std::to_string(column) + ": invalid JSON: " + what);
+  } catch (const nlohmann::json::out_of_range& error) {
+    // e.g. "number overflow parsing '2e888888'" (a number beyond the range of a double)
+    throw InputError(source + ": invalid JSON: " + error.what() +
+                     " (write numbers within the range of a double)");
   }
 }
 

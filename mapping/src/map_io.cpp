@@ -164,9 +164,15 @@ TrinaryMap ReadPgmYaml(const std::filesystem::path& yaml_path) {
   ThrowUnless(next_token() == "P5", pgm_source + ": not a binary PGM (expected magic P5)");
   const std::string w = next_token(), h = next_token(), maxval = next_token();
   TrinaryMap map;
-  map.width = int(ParseNumber(w, pgm_source + ": width"));
-  map.height = int(ParseNumber(h, pgm_source + ": height"));
-  ThrowUnless(map.width > 0 && map.height > 0, pgm_source + ": width and height must be > 0");
+  const double width = ParseNumber(w, pgm_source + ": width");
+  const double height = ParseNumber(h, pgm_source + ": height");
+  // checked before the conversion to int, which is undefined for out-of-range values
+  ThrowUnless(width >= 1 && height >= 1 && width <= 1e6 && height <= 1e6 &&
+                  width == std::floor(width) && height == std::floor(height),
+              pgm_source + ": width and height must be whole numbers in [1, 1000000], got " + w +
+                  " x " + h);
+  map.width = int(width);
+  map.height = int(height);
   ThrowUnless(maxval == "255", pgm_source + ": maxval must be 255, got '" + maxval + "'");
   ++pos;  // the single whitespace after maxval
   const size_t pixels = size_t(map.width) * map.height;

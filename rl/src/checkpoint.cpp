@@ -1,6 +1,7 @@
 #include "rl/checkpoint.h"
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -20,12 +21,6 @@ static_assert(std::endian::native == std::endian::little, "checkpoints store lit
 uint32_t Crc32(std::string_view bytes) {
   return static_cast<uint32_t>(
       crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
-}
-
-int64_t Product(const std::vector<int64_t>& shape) {
-  int64_t count = 1;
-  for (int64_t d : shape) count *= d;
-  return count;
 }
 
 }  // namespace
@@ -85,10 +80,12 @@ Checkpoint LoadCheckpoint(const std::filesystem::path& path) {
     fail("malformed size line in the checkpoint header (the file is damaged)");
   }
   const size_t header_begin = sizes_end + 1;
-  if (bytes.size() != header_begin + header_size + payload_size) {
+  // compared without the sum, which a damaged size line could make wrap around
+  const size_t available = bytes.size() - header_begin;
+  if (header_size > available || payload_size != available - header_size) {
     fail("file has " + std::to_string(bytes.size()) + " bytes, the header announces " +
-         std::to_string(header_begin + header_size + payload_size) +
-         " (truncated or damaged; use an earlier checkpoint)");
+         std::to_string(header_begin) + " + " + std::to_string(header_size) + " + " +
+         std::to_string(payload_size) + " (truncated or damaged; use an earlier checkpoint)");
   }
   const std::string_view header_text(bytes.data() + header_begin, header_size);
   const std::string_view payload(bytes.data() + header_begin + header_size, payload_size);
@@ -125,12 +122,22 @@ Checkpoint LoadCheckpoint(const std::filesystem::path& path) {
     JsonObject entry = tensors[i].AsObject();
     NamedTensor t;
     t.name = entry.String("name");
-    for (double d : entry.Numbers("shape")) t.shape.push_back(static_cast<int64_t>(d));
+    // every dimension a whole number, the element count computed without overflow
+    size_t count = 1;
+    for (double d : entry.Numbers("shape")) {
+      if (!(d >= 0.0 && d <= 2147483648.0 && d == std::floor(d))) {
+        fail("tensor '" + t.name + "': shape entry " + std::to_string(d) +
+             " is not a whole number in [0, 2^31] (the file is damaged)");
+      }
+      t.shape.push_back(static_cast<int64_t>(d));
+      if (__builtin_mul_overflow(count, static_cast<size_t>(d), &count)) {
+        fail("tensor '" + t.name + "' lies outside the tensor data (the file is damaged)");
+      }
+    }
     const long long offset = entry.Integer("offset");
     entry.Finish();
-    const int64_t count = Product(t.shape);
-    if (count < 0 || offset < 0 ||
-        static_cast<size_t>(offset) + static_cast<size_t>(count) * sizeof(float) > payload.size()) {
+    if (offset < 0 || static_cast<unsigned long long>(offset) > payload.size() ||
+        count > (payload.size() - static_cast<size_t>(offset)) / sizeof(float)) {
       fail("tensor '" + t.name + "' lies outside the tensor data (the file is damaged)");
     }
     t.values.resize(static_cast<size_t>(count));

@@ -1,0 +1,10 @@
+# The asl binary as a subprocess on bad input at every boundary.
+if(NOT TARGET asl)
+  return()
+endif()
+asl_add_test(cli_test SOURCES cli_test.cpp LIBS asl::common nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_test PRIVATE ASL_BINARY="$<TARGET_FILE:asl>")
+if(ASL_BUILD_RL)
+  target_compile_definitions(cli_test PRIVATE ASL_CLI_HAS_RL)
+endif()
+add_dependencies(cli_test asl)

@@ -1,0 +1,274 @@
+// The `asl` binary run as a subprocess on bad input at every boundary: malformed flags, missing
+// files, unwritable output folders, a world where the robot cannot spawn, a URDF with a missing
+// mesh, damaged checkpoints, a malformed CARMEN log. Each must exit non-zero (never by a
+// signal), print one error on stderr naming the file or flag and the fix, and leave no output
+// file behind.
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "common/atomic_file.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using testing::AllOf;
+using testing::HasSubstr;
+
+const fs::path kSource = ASL_SOURCE_DIR;
+const fs::path kCorpus = kSource / "tests" / "fuzz_corpus";
+const fs::path kSimpleWorld = kSource / "assets" / "worlds" / "simple.json";
+
+struct Result {
+  bool exited = false;  ///< false: killed by a signal
+  int exit_code = -1;   ///< when exited
+  int signal = 0;       ///< when killed
+  std::string out;
+  std::string err;
+};
+
+/// A fresh folder, removed at the end of the test.
+class TempDir {
+ public:
+  TempDir() {
+    std::random_device device;
+    path_ = fs::temp_directory_path() /
+            ("asl-cli-test-" + std::to_string(getpid()) + "-" + std::to_string(device()));
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const fs::path& path() const { return path_; }
+  fs::path Write(const std::string& name, const std::string& bytes) const {
+    const fs::path p = path_ / name;
+    std::ofstream(p, std::ios::binary) << bytes;
+    return p;
+  }
+  /// Names of the entries in the folder (not recursive).
+  std::set<std::string> Entries() const {
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(path_)) {
+      names.insert(entry.path().filename().string());
+    }
+    return names;
+  }
+
+ private:
+  fs::path path_;
+};
+
+/// Runs `asl args...` in `cwd`, capturing stdout and stderr.
+Result RunAsl(const std::vector<std::string>& args, const fs::path& cwd) {
+  const fs::path out_path = cwd / ".stdout";
+  const fs::path err_path = cwd / ".stderr";
+  std::vector<std::string> words = {ASL_BINARY};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(127);
+    dup2(out, 1);
+    dup2(err, 2);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Result result;
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid) {
+    ADD_FAILURE() << "could not run " << ASL_BINARY << ": " << std::strerror(errno);
+    return result;
+  }
+  result.exited = WIFEXITED(status);
+  result.exit_code = result.exited ? WEXITSTATUS(status) : -1;
+  result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  result.out = asl::ReadFile(out_path);
+  result.err = asl::ReadFile(err_path);
+  fs::remove(out_path);
+  fs::remove(err_path);
+  return result;
+}
+
+/// Runs asl in a fresh folder holding `inputs`, and checks the failure contract: a normal
+/// exit with a non-zero code, stderr matching `message`, and no file created.
+template <typename Matcher>
+void ExpectRejected(const std::vector<std::string>& args, const Matcher& message,
+                    const TempDir& dir) {
+  const std::set<std::string> before = dir.Entries();
+  const Result r = RunAsl(args, dir.path());
+  EXPECT_TRUE(r.exited) << "asl was killed by signal " << r.signal << "\nstderr: " << r.err;
+  EXPECT_NE(r.exit_code, 0) << "stderr: " << r.err;
+  EXPECT_THAT(r.err, message);
+  EXPECT_THAT(r.err, testing::EndsWith("\n"));
+  EXPECT_EQ(dir.Entries(), before) << "asl left output files behind";
+}
+
+std::string BlockedWorld() {
+  // the simple world with its spawn region covered by a 2 m cabinet
+  nlohmann::json world = nlohmann::json::parse(asl::ReadFile(kSimpleWorld));
+  world["obstacles"] = nlohmann::json::parse(R"([{"name": "block", "kind": "cabinet",
+      "shape": {"type": "box", "size": [2.0, 2.0, 1.0]}, "pose": {"x": 0, "y": 0, "yaw": 0}}])");
+  world["robot_start"] = nlohmann::json::parse(
+      R"({"region": {"min": [-0.2, -0.2], "max": [0.2, 0.2]}, "min_clearance": 0.3})");
+  return world.dump(2);
+}
+
+TEST(CliTest, TheBinaryRunsAndSucceedsOnGoodInput) {
+  // the contract checks below are meaningful only if the same commands succeed on good input
+  const TempDir dir;
+  const Result r = RunAsl({"render", "--world", kSimpleWorld.string(), "--pose", "0,0,0", "--width",
+                           "32", "--height", "24", "--out", "ok.png"},
+                          dir.path());
+  EXPECT_TRUE(r.exited);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir.path() / "ok.png"));
+  EXPECT_TRUE(fs::exists(dir.path() / "ok_depth.png"));
+}
+
+TEST(CliTest, UnknownCommand) {
+  const TempDir dir;
+  ExpectRejected({"rendr"}, AllOf(HasSubstr("unknown command 'rendr'"), HasSubstr("asl help")),
+                 dir);
+}
+
+TEST(CliTest, MalformedFlags) {
+  const TempDir dir;
+  const std::string world = kSimpleWorld.string();
+  ExpectRejected({"render", "--world", world, "--pose", "0,0,0", "--bogus", "1"},
+                 AllOf(HasSubstr("unknown flag --bogus"), HasSubstr("this command takes")), dir);
+  ExpectRejected({"render", "--world"}, HasSubstr("--world needs a value"), dir);
+  ExpectRejected({"render", "--world", world}, HasSubstr("--pose is required"), dir);
+  ExpectRejected({"render", "--world", world, "--pose", "0,0,0", "--width", "abc"},
+                 HasSubstr("--width must be a whole number, got 'abc'"), dir);
+  ExpectRejected({"render", "--world", world, "--pose", "1,2"},
+                 HasSubstr("--pose must be 3 comma-separated numbers, got '1,2'"), dir);
+  ExpectRejected({"render", "--world", world, "--pose", "0,0,nan"},
+                 HasSubstr("--pose must be 3 comma-separated numbers"), dir);
+  ExpectRejected({"render", "--world", world, "--pose", "0,0,0", "--width", "0"},
+                 HasSubstr("--width and --height must be in [1, 8192]"), dir);
+  ExpectRejected({"render", "--world", world, "--pose", "0,0,0", "--camera", "fisheye"},
+                 HasSubstr("--camera"), dir);
+  ExpectRejected({"slam-eval", "--log", "x.log", "--noise", "loud"}, HasSubstr("--noise"), dir);
+}
+
+TEST(CliTest, MissingInputFiles) {
+  const TempDir dir;
+  ExpectRejected({"render", "--world", "absent.json", "--pose", "0,0,0"},
+                 AllOf(HasSubstr("absent.json"), HasSubstr("check the path")), dir);
+  ExpectRejected({"slam-eval", "--log", "absent.log"},
+                 AllOf(HasSubstr("absent.log"), HasSubstr("check the path")), dir);
+  ExpectRejected(
+      {"render", "--world", kSimpleWorld.string(), "--pose", "0,0,0", "--urdf", "absent.urdf"},
+      HasSubstr("absent.urdf"), dir);
+}
+
+TEST(CliTest, UnwritableOutputFolders) {
+  const TempDir dir;
+  dir.Write("file", "a regular file, not a folder\n");
+  const std::string world = kSimpleWorld.string();
+  ExpectRejected({"render", "--world", world, "--pose", "0,0,0", "--out", "missing/x.png"},
+                 AllOf(HasSubstr("missing/x.png"), HasSubstr("folder 'missing' does not exist"),
+                       HasSubstr("create it first")),
+                 dir);
+  ExpectRejected({"render", "--world", world, "--pose", "0,0,0", "--out", "file/x.png"},
+                 AllOf(HasSubstr("file/x.png"), HasSubstr("create it first")), dir);
+  ExpectRejected(
+      {"render", "--world", world, "--pose", "0,0,0", "--out", "x.png", "--ground-truth",
+       "file/gt.png"},
+      AllOf(HasSubstr("file/gt.png: cannot write --ground-truth"), HasSubstr("create it first")),
+      dir);
+}
+
+TEST(CliTest, MalformedWorlds) {
+  const TempDir dir;
+  dir.Write("bad.json", "not json");
+  std::string no_kind = asl::ReadFile(kSimpleWorld);
+  no_kind.replace(no_kind.find("\"kind\""), 6, "\"kinds\"");
+  dir.Write("no_kind.json", no_kind);
+  ExpectRejected({"render", "--world", "bad.json", "--pose", "0,0,0"},
+                 AllOf(HasSubstr("bad.json: line 1, column"), HasSubstr("invalid JSON")), dir);
+  ExpectRejected({"render", "--world", "no_kind.json", "--pose", "0,0,0"},
+                 AllOf(HasSubstr("no_kind.json: obstacles[0].kind: missing required key")), dir);
+}
+
+TEST(CliTest, WorldWhereTheRobotCannotSpawn) {
+  const TempDir dir;
+  dir.Write("blocked.json", BlockedWorld());
+  ExpectRejected({"bench", "sim", "--world", "blocked.json", "--seconds", "0.1"},
+                 AllOf(HasSubstr("robot_start"), HasSubstr("no collision-free spawn"),
+                       HasSubstr("enlarge the region")),
+                 dir);
+  // the frame could be drawn, but the ground truth cannot: nothing may be written
+  ExpectRejected({"render", "--world", "blocked.json", "--pose", "0,0,0", "--width", "32",
+                  "--height", "24", "--ground-truth", "gt.png"},
+                 AllOf(HasSubstr("spawn region"), HasSubstr("enlarge robot_start.region")), dir);
+}
+
+TEST(CliTest, UrdfWithAMissingMesh) {
+  const TempDir dir;
+  const fs::path urdf = kCorpus / "urdf" / "missing_mesh.urdf";
+  ExpectRejected(
+      {"render", "--world", kSimpleWorld.string(), "--pose", "0,0,0", "--urdf", urdf.string()},
+      AllOf(HasSubstr("missing_mesh.urdf"), HasSubstr("link 'base'"),
+            HasSubstr("meshes/missing.obj' not found"), HasSubstr("relative to the URDF's folder")),
+      dir);
+  const fs::path broken = kCorpus / "urdf" / "broken.urdf";
+  ExpectRejected(
+      {"render", "--world", kSimpleWorld.string(), "--pose", "0,0,0", "--urdf", broken.string()},
+      AllOf(HasSubstr("broken.urdf"), HasSubstr("not a valid URDF")), dir);
+}
+
+TEST(CliTest, MalformedCarmenLog) {
+  const TempDir dir;
+  dir.Write("short.log", "ODOM 0 0 0 0 0 0 1.0 nohost 1.0\nFLASER 3 1 2\n");
+  ExpectRejected({"slam-eval", "--log", "short.log"},
+                 AllOf(HasSubstr("short.log:2: FLASER: expected 14 fields"), HasSubstr("got 4")),
+                 dir);
+  dir.Write("word.log", "ODOM 0.0 x 0.0 0 0 0 1.0 nohost 1.0\n");
+  ExpectRejected({"slam-eval", "--log", "word.log"}, HasSubstr("word.log:1"), dir);
+}
+
+#ifdef ASL_CLI_HAS_RL
+TEST(CliTest, DamagedCheckpoints) {
+  const TempDir dir;
+  const std::string world = kSimpleWorld.string();
+  const std::string truncated = (kCorpus / "checkpoint" / "truncated.ckpt").string();
+  const std::string bad_crc = (kCorpus / "checkpoint" / "bad_crc.ckpt").string();
+  dir.Write("text.ckpt", "hello\n");
+  ExpectRejected({"eval", "--policy", truncated, "--world", world, "--episodes", "1"},
+                 AllOf(HasSubstr("truncated.ckpt"), HasSubstr("the header announces"),
+                       HasSubstr("truncated or damaged"), HasSubstr("use an earlier checkpoint")),
+                 dir);
+  ExpectRejected({"eval", "--policy", bad_crc, "--world", world, "--episodes", "1"},
+                 AllOf(HasSubstr("bad_crc.ckpt"), HasSubstr("checksum mismatch")), dir);
+  ExpectRejected(
+      {"eval", "--policy", "text.ckpt", "--world", world, "--episodes", "1"},
+      AllOf(HasSubstr("text.ckpt"), HasSubstr("not an Active SLAM Studio RL checkpoint")), dir);
+  ExpectRejected({"explore", "--policy", truncated, "--world", world, "--out", "map"},
+                 HasSubstr("truncated.ckpt"), dir);
+}
+#endif
+
+}  // namespace

@@ -1,0 +1,1 @@
+<robot name="x"><link name="a"></robot>
