@@ -16,8 +16,14 @@ double SecondsSince(Clock::time_point start) {
 }  // namespace
 
 ActiveSlamWorker::ActiveSlamWorker(std::unique_ptr<ActiveSlamSession> session,
+                                   const sim::WorldSpec& world, const sim::RobotModel& robot,
                                    const ActiveSlamWorkerOptions& options)
-    : session_(std::move(session)), options_(options), has_policy_(session_->has_policy()) {
+    : session_(std::move(session)),
+      options_(options),
+      has_policy_(session_->has_policy()),
+      scene_(world, robot),
+      viewer_(options.viewer) {
+  view_.orbit = sim::ViewerCamera::Overview(world);
   qRegisterMetaType<std::shared_ptr<const asl::app::ActiveSlamFrame>>();
 }
 
@@ -26,6 +32,11 @@ ActiveSlamWorker::~ActiveSlamWorker() = default;
 void ActiveSlamWorker::SetTeleopCommand(double v_mps, double omega_radps) {
   teleop_v_mps_ = v_mps;
   teleop_omega_radps_ = omega_radps;
+}
+
+void ActiveSlamWorker::SetView(const ViewerView& view) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  view_ = view;
 }
 
 void ActiveSlamWorker::SetPaused(bool paused) {
@@ -75,7 +86,19 @@ void ActiveSlamWorker::Publish(double steps_per_s) {
   published_steps_ = steps.size();
   frame->camera = session_->env().last_image();
   frame->scan = session_->last_scan();
-  frame->X_WR = session_->env().simulator().robot_pose();
+  const sim::Simulator& simulator = session_->env().simulator();
+  frame->X_WR = simulator.robot_pose();
+  ViewerView view;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    view = view_;
+  }
+  const std::vector<sim::Pose2> obstacles = simulator.obstacle_poses();
+  scene_.SetObstaclePoses(obstacles);
+  scene_.SetRobotPose(simulator.robot_pose_3d());
+  frame->view = viewer_.Render(scene_, view.follow_robot
+                                           ? sim::ViewerCamera::FollowPose(view.follow, frame->X_WR)
+                                           : sim::ViewerCamera::OrbitPose(view.orbit));
   frame->done = session_->done();
   frame->stop_reason = session_->stop_reason();
   emit FrameReady(std::move(frame));

@@ -12,8 +12,10 @@
 
 #include "app/core/active_slam_session.h"
 #include "mapping/occupancy_grid.h"
+#include "sim/camera.h"
 #include "sim/lidar.h"
 #include "sim/rasterizer.h"
+#include "sim/render_scene.h"
 
 /// @file
 /// The Active SLAM session on a worker thread: a Qt Core object that owns an
@@ -35,12 +37,21 @@ struct ActiveSlamFrame {
   sim::RgbdImage camera;                    ///< the robot camera's last image
   sim::LaserScan scan;                      ///< the last lidar scan
   sim::Pose2 X_WR;                          ///< ground-truth robot pose (m, rad)
+  sim::RgbdImage view;                      ///< the 3D view (viewer camera), robot included
   bool done = false;                        ///< the session stopped by itself
   std::string stop_reason;                  ///< why, when done
 };
 
+/// Where the 3D view looks from: orbiting a point, or following the robot.
+struct ViewerView {
+  bool follow_robot = false;
+  sim::OrbitView orbit;
+  sim::FollowView follow;
+};
+
 /// How the worker paces the session.
 struct ActiveSlamWorkerOptions {
+  sim::ViewerOptions viewer{.width = 480, .height = 360};  ///< the 3D view's image
   bool real_time = true;               ///< sleep so simulated time follows wall-clock time
   double frame_period_s = 1.0 / 30.0;  ///< at most one frame per this wall-clock time (s)
 };
@@ -51,8 +62,9 @@ class ActiveSlamWorker : public QObject {
   Q_OBJECT
 
  public:
-  ActiveSlamWorker(std::unique_ptr<ActiveSlamSession> session,
-                   const ActiveSlamWorkerOptions& options);
+  /// `world` and `robot` are those of the session (the 3D view draws them).
+  ActiveSlamWorker(std::unique_ptr<ActiveSlamSession> session, const sim::WorldSpec& world,
+                   const sim::RobotModel& robot, const ActiveSlamWorkerOptions& options);
   ~ActiveSlamWorker() override;
 
   /// The teleop command (m/s, rad/s) used while the session has no policy. Any thread.
@@ -66,6 +78,8 @@ class ActiveSlamWorker : public QObject {
   /// Exported(). Any thread.
   void RequestExport(const QString& folder);
   bool has_policy() const { return has_policy_; }
+  /// Where the 3D view looks from, used from the next frame on. Any thread.
+  void SetView(const ViewerView& view);
 
  public slots:
   /// Steps until stopped; after the session is done it keeps serving exports until stopped.
@@ -95,6 +109,9 @@ class ActiveSlamWorker : public QObject {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::optional<QString> export_folder_;  ///< guarded by mutex_
+  ViewerView view_;                       ///< guarded by mutex_
+  sim::RenderScene scene_;                ///< the 3D view's scene (worker thread)
+  sim::ViewerCamera viewer_;              ///< the 3D view's camera (worker thread)
   size_t published_steps_ = 0;            ///< steps already sent in frames
 };
 

@@ -47,6 +47,8 @@ if(TARGET asl::app_core)
     plots/plot_widget.h
     train_controller.cpp
     train_controller.h
+    view3d_panel.cpp
+    view3d_panel.h
   )
   target_link_libraries(asl_gui PUBLIC asl::app_core)
   target_compile_definitions(asl_gui PUBLIC ASL_GUI_LIVE=1)

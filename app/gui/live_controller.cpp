@@ -18,6 +18,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/map_panel.h"
 #include "app/gui/plots/plot_widget.h"
+#include "app/gui/view3d_panel.h"
 #include "app/gui/world_document.h"
 #include "common/error.h"
 #include "rl/exploration_run.h"
@@ -73,6 +74,13 @@ LiveController::~LiveController() {
 }
 
 void LiveController::CreatePanels() {
+  view3d_panel_ = new View3dPanel;
+  view3d_panel_->setObjectName("view3d_panel");
+  window_->AddPanel(QStringLiteral("view3d"), QStringLiteral("3D view"), view3d_panel_,
+                    Qt::RightDockWidgetArea);
+  connect(view3d_panel_, &View3dPanel::ViewChanged, this, [this](const ViewerView& view) {
+    if (worker_ != nullptr) worker_->SetView(view);
+  });
   map_panel_ = new MapPanel;
   map_panel_->setObjectName("map_panel");
   window_->AddPanel(QStringLiteral("map"), QStringLiteral("Occupancy map"), map_panel_,
@@ -172,6 +180,7 @@ QString LiveController::DefaultCheckpoint() const {
 bool LiveController::StartSession(const QString& checkpoint) {
   StopSession();
   std::unique_ptr<ActiveSlamSession> session;
+  sim::RobotModel robot;
   try {
     ActiveSlamOptions options = options_.session;
     std::unique_ptr<rl::Policy> policy;
@@ -189,7 +198,7 @@ bool LiveController::StartSession(const QString& checkpoint) {
         options.env.camera.height = spec.height;
       }
     }
-    const sim::RobotModel robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
+    robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
     session = std::make_unique<ActiveSlamSession>(window_->document()->spec(), robot,
                                                   std::move(policy), options);
   } catch (const std::exception& error) {
@@ -205,8 +214,21 @@ bool LiveController::StartSession(const QString& checkpoint) {
   latest_.reset();
   latest_drawn_ = true;
   key_up_ = key_down_ = key_left_ = key_right_ = false;
-  worker_ = std::make_unique<ActiveSlamWorker>(
-      std::move(session), ActiveSlamWorkerOptions{.real_time = real_time_action_->isChecked()});
+  ActiveSlamWorkerOptions worker_options;
+  worker_options.real_time = real_time_action_->isChecked();
+  try {
+    worker_ = std::make_unique<ActiveSlamWorker>(std::move(session), window_->document()->spec(),
+                                                 robot, worker_options);
+  } catch (const std::exception& error) {
+    prompts_.show_error(window_, QStringLiteral("Run Active SLAM"),
+                        QString::fromUtf8(error.what()));
+    return false;
+  }
+  ViewerView view = view3d_panel_->view();
+  view.orbit = sim::ViewerCamera::Overview(window_->document()->spec());
+  view3d_panel_->ResetView(view);
+  view3d_panel_->Clear();
+  worker_->SetView(view);
   ActiveSlamWorker* worker = worker_.get();
   // the worker keeps GUI-thread affinity; its signals are emitted on the worker thread, so
   // these connections are queued
@@ -291,6 +313,7 @@ void LiveController::DrawLatest() {
   latest_drawn_ = true;
   map_panel_->SetMap(latest_->map, latest_->true_trajectory);
   camera_panel_->SetSensors(latest_->camera, latest_->scan);
+  view3d_panel_->SetImage(latest_->view);
   ++drawn_frames_;
   ++fps_frames_;
   if (fps_clock_.elapsed() >= 500) {

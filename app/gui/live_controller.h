@@ -25,6 +25,7 @@ class CameraPanel;
 class MainWindow;
 class MapPanel;
 class PlotWidget;
+class View3dPanel;
 
 /// The questions the live actions ask; the defaults are file dialogs and message boxes,
 /// tests replace them.
@@ -75,6 +76,7 @@ class LiveController : public QObject {
 
   MapPanel* map_panel() const { return map_panel_; }
   CameraPanel* camera_panel() const { return camera_panel_; }
+  View3dPanel* view3d_panel() const { return view3d_panel_; }
   PlotWidget* linear_velocity_plot() const { return linear_plot_; }
   PlotWidget* angular_velocity_plot() const { return angular_plot_; }
   /// The newest frame received (null before the first).
@@ -105,6 +107,7 @@ class LiveController : public QObject {
   LivePrompts prompts_;
   MapPanel* map_panel_ = nullptr;
   CameraPanel* camera_panel_ = nullptr;
+  View3dPanel* view3d_panel_ = nullptr;
   PlotWidget* linear_plot_ = nullptr;
   PlotWidget* angular_plot_ = nullptr;
   QAction* run_action_ = nullptr;

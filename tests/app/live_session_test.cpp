@@ -1,7 +1,10 @@
 // The live parts driven through the main window: a teleop Active SLAM session on its worker
 // thread feeds the map, camera and velocity panels; Export writes map files that load back;
 // pause, stop, closing the window and a bad checkpoint.
+#include <QApplication>
 #include <QKeyEvent>
+#include <QMouseEvent>
+#include <QSet>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -15,6 +18,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/map_panel.h"
 #include "app/gui/plots/plot_widget.h"
+#include "app/gui/view3d_panel.h"
 #include "app/gui/world_view.h"
 #include "mapping/map_io.h"
 
@@ -120,6 +124,24 @@ void LiveSessionTest::teleopFeedsPanelsAndExportedMapLoadsBack() {
   QCOMPARE(live_->camera_panel()->rgb_image().width(), defaults.env.camera.width);
   QCOMPARE(live_->camera_panel()->rgb_image().height(), defaults.env.camera.height);
   QVERIFY(!live_->camera_panel()->scan().ranges_m.empty());
+
+  // the 3D view shows the rasterized world at the viewer's resolution, not a blank image
+  const QImage& view = live_->view3d_panel()->image();
+  QCOMPARE(view.width(), ActiveSlamWorkerOptions{}.viewer.width);
+  QSet<QRgb> colours;
+  for (int y = 0; y < view.height(); y += 8) {
+    for (int x = 0; x < view.width(); x += 8) colours.insert(view.pixel(x, y));
+  }
+  // floor, sky, walls, the robot's parts: several flat-shaded colours, not a blank image
+  QVERIFY2(colours.size() >= 5, qPrintable(QString("%1 colours").arg(colours.size())));
+  // dragging orbits the view: the next frame is drawn from elsewhere
+  const sim::OrbitView before = live_->view3d_panel()->view().orbit;
+  QTest::mousePress(live_->view3d_panel(), Qt::LeftButton, {}, QPoint(100, 100));
+  QMouseEvent move(QEvent::MouseMove, QPointF(160, 120),
+                   live_->view3d_panel()->mapToGlobal(QPointF(160, 120)), Qt::NoButton,
+                   Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(live_->view3d_panel(), &move);
+  QVERIFY(std::abs(live_->view3d_panel()->view().orbit.azimuth_rad - before.azimuth_rad) > 0.3);
 
   // the velocity plots have one point per step, at the commanded (v, ω)
   const std::vector<QPointF>& v = live_->linear_velocity_plot()->series().at(0).points;
