@@ -76,15 +76,18 @@ LiveController::~LiveController() {
 void LiveController::CreatePanels() {
   view3d_panel_ = new View3dPanel;
   view3d_panel_->setObjectName("view3d_panel");
-  window_->AddPanel(QStringLiteral("view3d"), QStringLiteral("3D view"), view3d_panel_,
-                    Qt::RightDockWidgetArea);
+  QDockWidget* view3d_dock = window_->AddPanel(QStringLiteral("view3d"), QStringLiteral("3D view"),
+                                               view3d_panel_, Qt::RightDockWidgetArea);
   connect(view3d_panel_, &View3dPanel::ViewChanged, this, [this](const ViewerView& view) {
     if (worker_ != nullptr) worker_->SetView(view);
   });
   map_panel_ = new MapPanel;
   map_panel_->setObjectName("map_panel");
-  window_->AddPanel(QStringLiteral("map"), QStringLiteral("Occupancy map"), map_panel_,
-                    Qt::RightDockWidgetArea);
+  QDockWidget* map_dock = window_->AddPanel(QStringLiteral("map"), QStringLiteral("Occupancy map"),
+                                            map_panel_, Qt::RightDockWidgetArea);
+  // the 3D view and the map share one tabbed dock (the right column is narrow)
+  window_->tabifyDockWidget(view3d_dock, map_dock);
+  view3d_dock->raise();
   camera_panel_ = new CameraPanel;
   camera_panel_->setObjectName("camera_panel");
   window_->AddPanel(QStringLiteral("camera"), QStringLiteral("Camera and lidar"), camera_panel_,

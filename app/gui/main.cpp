@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
       document->Load(parser.value(world_option));
       asl::app::SelectShowcaseItem(window);
 #ifdef ASL_GUI_LIVE
-      // the live panels with content: 12 simulated seconds of teleop (a gentle left curve),
+      // the live panels with content: 6 simulated seconds of teleop (a gentle left curve),
       // as fast as possible
       asl::app::LiveOptions live_options;
       live_options.real_time = false;
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
         live->SetTeleopCommand(0.25, 0.35);
         QElapsedTimer waited;
         waited.start();
-        while ((live->latest_frame() == nullptr || live->latest_frame()->time_s < 12.0) &&
+        while ((live->latest_frame() == nullptr || live->latest_frame()->time_s < 6.0) &&
                waited.elapsed() < 120000) {
           QApplication::processEvents(QEventLoop::AllEvents, 50);
         }

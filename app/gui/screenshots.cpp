@@ -54,8 +54,20 @@ QStringList WriteScreenshots(MainWindow& window, const QString& folder,
   Save(window.view()->grab(), dir.filePath("editor.png"), written);
   for (QDockWidget* dock : window.panels()) {
     if (!dock->isVisible()) continue;
+    dock->raise();  // a tabbed panel shows its own content
+    QApplication::processEvents();
     const QString id = dock->objectName().mid(QStringLiteral("panel_").size());
-    Save(dock->grab(), dir.filePath(QStringLiteral("panel_%1.png").arg(id)), written);
+    // a panel squeezed by the default layout is shown at least at its preferred size
+    QWidget* content = dock->widget();
+    const QSize docked = content->size();
+    const QSize wanted = docked.expandedTo(content->sizeHint());
+    if (wanted != docked) {
+      content->resize(wanted);
+      Save(content->grab(), dir.filePath(QStringLiteral("panel_%1.png").arg(id)), written);
+      content->resize(docked);
+    } else {
+      Save(dock->grab(), dir.filePath(QStringLiteral("panel_%1.png").arg(id)), written);
+    }
   }
   return written;
 }
