@@ -12,8 +12,11 @@
 #include "app/gui/about.h"
 #ifdef ASL_GUI_LIVE
 #include <QElapsedTimer>
+#include <QTimer>
+#include <algorithm>
 
 #include "app/gui/live_controller.h"
+#include "app/gui/plots/plot_widget.h"
 #include "app/gui/train_controller.h"
 #endif
 #include "app/gui/main_window.h"
@@ -28,9 +31,10 @@ namespace {
 void UseOffscreenForScreenshots(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const char* arg = argv[i];
-    if (std::strcmp(arg, "--screenshots") == 0 || std::strncmp(arg, "--screenshots=", 14) == 0 ||
-        std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0 ||
-        std::strcmp(arg, "--version") == 0 || std::strcmp(arg, "-v") == 0) {
+    if (std::strcmp(arg, "--screenshots") == 0 || std::strncmp(arg, "--bench-", 8) == 0 ||
+        std::strncmp(arg, "--screenshots=", 14) == 0 || std::strcmp(arg, "--help") == 0 ||
+        std::strcmp(arg, "-h") == 0 || std::strcmp(arg, "--version") == 0 ||
+        std::strcmp(arg, "-v") == 0) {
       if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
       return;
     }
@@ -57,11 +61,59 @@ int main(int argc, char** argv) {
   const QCommandLineOption world_option(
       "world", "World shown in the screenshots (default: the bundled complex world).", "file",
       QStringLiteral(ASL_ASSETS_DIR "/worlds/complex.json"));
+  const QCommandLineOption bench_option(
+      "bench-responsiveness",
+      "Train <steps> env steps on the bundled simple world (offscreen) while a 5 ms timer probes "
+      "the event loop; print the longest stall and the plot update rate, then exit.",
+      "steps");
+  parser.addOption(bench_option);
   parser.addOption(screenshots_option);
   parser.addOption(world_option);
   parser.addPositionalArgument("world", "World file to open.", "[world.json]");
   parser.process(application);
 
+#ifdef ASL_GUI_LIVE
+  if (parser.isSet(bench_option)) {
+    QTemporaryDir folder;
+    asl::app::MainWindow window(
+        {.settings_path = folder.filePath("settings.ini"), .restore_layout = false});
+    window.document()->Load(QStringLiteral(ASL_ASSETS_DIR "/worlds/simple.json"));
+    asl::app::TrainOptions options;
+    options.trainer.total_steps = parser.value(bench_option).toLongLong();
+    options.trainer.num_envs = 2;
+    options.trainer.ppo.rollout_length = 64;
+    options.trainer.ppo.minibatch_size = 64;
+    options.env.max_steps = 64;
+    auto* train = new asl::app::TrainController(&window, options);
+    window.resize(1280, 800);
+    window.show();
+    QElapsedTimer clock;
+    qint64 last_tick_ms = 0;
+    qint64 longest_stall_ms = 0;
+    QTimer probe;
+    probe.setInterval(5);
+    QObject::connect(&probe, &QTimer::timeout, [&] {
+      const qint64 now = clock.elapsed();
+      longest_stall_ms = std::max(longest_stall_ms, now - last_tick_ms - 5);
+      last_tick_ms = now;
+    });
+    bool finished = false;
+    QObject::connect(train, &asl::app::TrainController::TrainingFinished, [&] { finished = true; });
+    if (!train->StartTraining(folder.filePath("run"))) return 1;
+    clock.start();
+    probe.start();
+    while (!finished) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 100);
+    const double seconds = clock.elapsed() / 1000.0;
+    const int refreshes = train->loss_plot()->refresh_count();
+    std::printf(
+        "{\"train_seconds\": %.2f, \"longest_stall_ms\": %lld, \"loss_plot_refreshes\": %d, "
+        "\"return_plot_refreshes\": %d, \"updates\": %zu, \"episodes\": %zu}\n",
+        seconds, static_cast<long long>(longest_stall_ms), refreshes,
+        train->return_plot()->refresh_count(), train->loss_plot()->series().at(0).points.size(),
+        train->return_plot()->series().at(0).points.size());
+    return 0;
+  }
+#endif
   if (parser.isSet(screenshots_option)) {
     // a fresh settings file: screenshots show the default layout, not the user's
     QTemporaryDir settings_dir;
