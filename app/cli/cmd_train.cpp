@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "app/cli/cli.h"
 #include "app/cli/exploration_flags.h"
@@ -153,19 +154,20 @@ int RunTraining(Arguments& arguments, bool finetune) {
   }
   rl::Validate(run.trainer);
 
-  // load what the run needs before creating anything on disk
+  // load what the run needs, and build one env (spawn, meshes, camera), before creating
+  // anything on disk: a bad world fails here and leaves no partial run folder
   const sim::WorldSpec world = sim::LoadWorld(run.world_path);
   const sim::RobotModel robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
+  rl::ExplorationEnvOptions env_options = run.env;
+  env_options.simulator.seed = run.trainer.seed;
+  env_options.camera.seed = run.trainer.seed;
+  rl::ExplorationEnv(world, robot, env_options);
+  const bool new_folder = !std::filesystem::exists(out);
   std::error_code error;
   std::filesystem::create_directories(out, error);
   if (error) {
     throw InputError(out.string() + ": cannot create the run folder: " + error.message());
   }
-  SaveExplorationRun(out, run);
-
-  rl::ExplorationEnvOptions env_options = run.env;
-  env_options.simulator.seed = run.trainer.seed;
-  env_options.camera.seed = run.trainer.seed;
   rl::PrepareProcessForTraining();
 
   ProgressBar bar(arguments.command(), static_cast<double>(run.trainer.total_steps));
@@ -183,8 +185,17 @@ int RunTraining(Arguments& arguments, bool finetune) {
     bar.Update(static_cast<double>(stats.env_steps), detail);
     if (g_stop_requested.load() && trainer_pointer != nullptr) trainer_pointer->RequestStop();
   };
-  rl::Trainer trainer(run.trainer, rl::MakeExplorationEnvFactory(world, robot, env_options),
-                      callbacks);
+  std::unique_ptr<rl::Trainer> trainer_owner;
+  try {
+    trainer_owner = std::make_unique<rl::Trainer>(
+        run.trainer, rl::MakeExplorationEnvFactory(world, robot, env_options), callbacks);
+  } catch (...) {
+    // a bad source checkpoint or resume file: leave no folder behind that we made
+    if (new_folder) std::filesystem::remove_all(out, error);
+    throw;
+  }
+  rl::Trainer& trainer = *trainer_owner;
+  SaveExplorationRun(out, run);
   trainer_pointer = &trainer;
   if (!json_output) {
     std::fprintf(stderr, "%s", rl::FormatLayerTable(trainer.network_summary()).c_str());
