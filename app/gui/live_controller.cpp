@@ -32,7 +32,8 @@ LivePrompts WithDefaults(LivePrompts prompts) {
   if (!prompts.ask_checkpoint) {
     prompts.ask_checkpoint = [](QWidget* parent) {
       return QFileDialog::getOpenFileName(parent, QStringLiteral("Policy checkpoint to run"),
-                                          QString(), QStringLiteral("Checkpoints (*.pt);;All (*)"));
+                                          QString(),
+                                          QStringLiteral("Checkpoints (*.ckpt);;All (*)"));
     };
   }
   if (!prompts.ask_export_folder) {
@@ -175,7 +176,7 @@ QString LiveController::DefaultCheckpoint() const {
   std::error_code error;
   const std::filesystem::path policies = sim::DefaultAssetsDir() / "policies";
   for (const auto& entry : std::filesystem::directory_iterator(policies, error)) {
-    if (entry.path().extension() == ".pt") return QString::fromStdString(entry.path().string());
+    if (entry.path().extension() == ".ckpt") return QString::fromStdString(entry.path().string());
   }
   return {};
 }
@@ -190,16 +191,7 @@ bool LiveController::StartSession(const QString& checkpoint) {
     if (!checkpoint.isEmpty()) {
       const std::filesystem::path path = checkpoint.toStdString();
       policy = rl::Policy::Load(path);
-      // the env as the policy was trained (run.json beside the checkpoint), as `asl explore`
-      if (std::filesystem::exists(path.parent_path() / rl::ExplorationRun::kFileName)) {
-        options.env = rl::LoadExplorationRun(path.parent_path()).env;
-      } else {
-        const rl::ObservationSpec spec = policy->env_spec();
-        options.env.use_depth = spec.channels == 4;
-        options.env.include_state = spec.state_size > 0;
-        options.env.camera.width = spec.width;
-        options.env.camera.height = spec.height;
-      }
+      options.env = rl::EnvOptionsForPolicy(*policy, path);  // as `asl explore`
     }
     robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
     session = std::make_unique<ActiveSlamSession>(window_->document()->spec(), robot,
