@@ -1,6 +1,6 @@
 #!/bin/bash
 # Runs `asl slam-eval` on the three CARMEN logs with seeds 1, 2, 3 (default noise, 30 particles)
-# and prints the table of docs/benchmarks/slam.md. Usage:
+# and prints the table of docs/BENCHMARKS.md (SLAM). Usage:
 #   bench/mapping/run_slam_eval.sh ASL_BINARY OUT_DIR [extra slam-eval flags...]
 # Needs ../shared/datasets/carmen (see its README). Runs one evaluation at a time (one core).
 set -euo pipefail
