@@ -54,6 +54,17 @@ void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const Prepar
     const int x0 = ihx - k - 1, x1 = ihx + k + 1, y0 = ihy - k - 1, y1 = ihy + k + 1;
     const bool one_patch = (x0 >> kBits) == (x1 >> kBits) && (y0 >> kBits) == (y1 >> kBits) &&
                            ofx >= -1 && ofx <= 1 && ofy >= -1 && ofy <= 1;
+    // keep the cell whose mean lies nearest the endpoint
+    const auto consider = [&](int cx, int cy, const GridCell& cell) {
+      const float mx = (float(cx) + 0.5f) * res + float(cell.mean_x) * mean_scale;
+      const float my = (float(cy) + 0.5f) * res + float(cell.mean_y) * mean_scale;
+      const float d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
+      if (best < 0.0f || d2 < best) {
+        best = d2;
+        best_mx = mx;
+        best_my = my;
+      }
+    };
     if (one_patch) {
       const GridCell* cells = grid.PatchCells(ihx >> kBits, ihy >> kBits);
       if (cells == nullptr) {
@@ -66,14 +77,7 @@ void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const Prepar
           if (!IsOccupied(cell)) continue;
           const GridCell& front = cells[(((cy + ofy) & kMask) << kBits) | ((cx + ofx) & kMask)];
           if (check_front && !IsFreeOrUnknown(front)) continue;
-          const float mx = (float(cx) + 0.5f) * res + float(cell.mean_x) * mean_scale;
-          const float my = (float(cy) + 0.5f) * res + float(cell.mean_y) * mean_scale;
-          const float d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
-          if (best < 0.0f || d2 < best) {
-            best = d2;
-            best_mx = mx;
-            best_my = my;
-          }
+          consider(cx, cy, cell);
         }
       }
     } else {
@@ -84,14 +88,7 @@ void ForEachBeamMatch(const OccupancyGrid& grid, const Pose2& X_WR, const Prepar
               (check_front && !IsFreeOrUnknown(grid.Cell(cx + ofx, cy + ofy)))) {
             continue;
           }
-          const float mx = (float(cx) + 0.5f) * res + float(cell.mean_x) * mean_scale;
-          const float my = (float(cy) + 0.5f) * res + float(cell.mean_y) * mean_scale;
-          const float d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
-          if (best < 0.0f || d2 < best) {
-            best = d2;
-            best_mx = mx;
-            best_my = my;
-          }
+          consider(cx, cy, cell);
         }
       }
     }
