@@ -29,6 +29,7 @@ if(ASL_BUILD_RL)
     cli/cmd_train.cpp
     cli/cmd_eval.cpp
     cli/cmd_explore.cpp
+    cli/cmd_export_policy.cpp
   )
   target_link_libraries(asl PRIVATE asl::rl asl::app_core)
   target_compile_definitions(asl PRIVATE ASL_HAVE_RL=1)
@@ -36,3 +37,6 @@ endif()
 asl_set_warnings(asl)
 
 add_subdirectory(gui)
+if(TARGET asl::app_core)
+  add_subdirectory(figures)  # asl-figures: the plots of docs/RESULTS.md
+endif()

@@ -9,4 +9,7 @@ endif()
 if(ASL_BUILD_APP)
   add_subdirectory(app)
   add_subdirectory(cli)  # runs the asl binary on bad input
+  if(TARGET asl_figures_data)
+    add_subdirectory(figures)
+  endif()
 endif()

@@ -1,0 +1,75 @@
+// asl export-policy: a checkpoint without its optimiser state, to ship or share a policy.
+#include <filesystem>
+
+#include "app/cli/cli.h"
+#include "rl/checkpoint.h"
+
+namespace asl::cli {
+namespace {
+
+int RunExportPolicy(Arguments& arguments) {
+  const bool json_output = arguments.Switch("--json");
+  const std::filesystem::path from =
+      arguments.String("--from", "the checkpoint to export, e.g. runs/simple-rppo/checkpoint.ckpt");
+  const std::filesystem::path out =
+      arguments.String("--out", "the policy file to write, e.g. assets/policies/rppo.ckpt");
+  arguments.Finish();
+  if (std::filesystem::exists(out) && std::filesystem::equivalent(from, out)) {
+    throw InputError("asl export-policy: --out " + out.string() +
+                     " is the --from checkpoint itself; write the policy to another file");
+  }
+
+  rl::Checkpoint checkpoint = rl::LoadCheckpoint(from);
+  // acting and fine-tuning need the network only ("net.*"); the optimiser moments ("adam.*")
+  // are two more copies of the weights and only matter to --resume
+  std::vector<rl::NamedTensor> kept;
+  int dropped = 0;
+  size_t kept_values = 0;
+  for (rl::NamedTensor& tensor : checkpoint.tensors) {
+    if (tensor.name.rfind("net.", 0) == 0) {
+      kept_values += tensor.values.size();
+      kept.push_back(std::move(tensor));
+    } else {
+      ++dropped;
+    }
+  }
+  if (kept.empty()) {
+    throw InputError("asl export-policy: " + from.string() +
+                     " holds no network tensors (net.*); is it a policy checkpoint?");
+  }
+  checkpoint.tensors = std::move(kept);
+  rl::SaveCheckpoint(out, checkpoint);
+
+  const nlohmann::json summary = {
+      {"from", from.string()},
+      {"out", out.string()},
+      {"algo", rl::ToString(checkpoint.options.network.algo)},
+      {"tensors_kept", checkpoint.tensors.size()},
+      {"tensors_dropped", dropped},
+      {"parameters", kept_values},
+      {"bytes", std::filesystem::file_size(out)},
+      {"env_steps", checkpoint.progress.env_steps},
+      {"updates", checkpoint.progress.updates},
+  };
+  if (json_output) {
+    PrintJson(summary);
+  } else {
+    std::printf(
+        "wrote %s: %zu network tensors (%zu parameters), %d optimiser tensors dropped, "
+        "trained for %lld env steps\n",
+        out.string().c_str(), checkpoint.tensors.size(), kept_values, dropped,
+        static_cast<long long>(checkpoint.progress.env_steps));
+  }
+  return 0;
+}
+
+const bool registered = RegisterCommand(
+    {"export-policy", "write a checkpoint without its optimiser state (to ship a policy)",
+     "asl export-policy --from CKPT --out FILE [--json]\n"
+     "  Keeps the network weights, the options, the observation layout and the progress;\n"
+     "  drops the Adam moments (a third of the size). The result drives `asl eval`, `asl\n"
+     "  explore` and the app, and is a valid --from for `asl finetune`; it cannot be resumed.",
+     RunExportPolicy});
+
+}  // namespace
+}  // namespace asl::cli

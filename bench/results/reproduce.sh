@@ -1,0 +1,80 @@
+#!/bin/bash
+# Regenerates the runs, evaluations and figures of docs/RESULTS.md. Usage:
+#   bench/results/reproduce.sh BUILD_DIR OUT_DIR [stage...]
+# BUILD_DIR holds app/asl and app/asl-figures (e.g. build/release); stages, in order (default
+# all): train-simple ppo-simple d3qn-simple finetune-complex scratch-complex eval explore figures export.
+# Every run is seeded (seed 1): the same commands give the same curves on the same build and
+# thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
+# stopped training resumes with the same command (--resume).
+set -euo pipefail
+build=${1:?build folder with app/asl}
+out=${2:?output folder}
+shift 2
+stages=("$@")
+[[ ${#stages[@]} -eq 0 ]] && stages=(train-simple ppo-simple d3qn-simple finetune-complex scratch-complex eval explore figures export)
+asl="$build/app/asl"
+figures="$build/app/asl-figures"
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+worlds="$root/assets/worlds"
+mkdir -p "$out"
+# the shipped policy's recipe: RGB-D camera at 80x60 plus the last (v, omega), 8 envs
+obs=(--depth --state)
+steps=1000000      # training budget on simple.json and from scratch on complex.json
+table2_steps=512000  # the common budget of Table 2: 500 updates of 1,024 steps (RPPO: its checkpoint then)
+finetune_steps=500000
+
+train() {  # train NAME ARGS...: resumes NAME if it was stopped
+  local name=$1; shift
+  local resume=()
+  [[ -f "$out/$name/run.json" ]] && resume=(--resume)
+  "$asl" "$@" --out "$out/$name" "${resume[@]}" --json > "$out/$name.json"
+}
+
+for stage in "${stages[@]}"; do
+  case $stage in
+    train-simple)
+      # keeps a copy of the checkpoint of update 500 (written every 10 updates) for Table 2
+      ( while ! grep -q '^501,' "$out/simple-rppo/updates.csv" 2>/dev/null; do
+          cp "$out/simple-rppo/checkpoint.ckpt" "$out/simple-rppo/checkpoint_512k.ckpt" 2>/dev/null || true
+          sleep 1
+        done ) &
+      snapshot=$!
+      train simple-rppo train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --steps $steps --seed 1
+      wait $snapshot ;;
+    ppo-simple)
+      train simple-ppo train --world "$worlds/simple.json" --algo ppo "${obs[@]}" --steps $table2_steps --seed 1 ;;
+    d3qn-simple)
+      train simple-d3qn train --world "$worlds/simple.json" --algo d3qn "${obs[@]}" --steps $table2_steps --seed 1 ;;
+    finetune-complex)
+      train complex-finetune finetune --from "$out/simple-rppo/checkpoint.ckpt" --world "$worlds/complex.json" "${obs[@]}" --steps $finetune_steps --seed 1 ;;
+    scratch-complex)
+      train complex-scratch train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --steps $finetune_steps --seed 1 ;;
+    eval)
+      for ckpt in simple-rppo/checkpoint.ckpt simple-rppo/checkpoint_512k.ckpt simple-ppo/checkpoint.ckpt simple-d3qn/checkpoint.ckpt; do
+        [[ -f "$out/$ckpt" ]] || continue
+        "$asl" eval --policy "$out/$ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_${ckpt//\//_}.json"
+      done
+      for run in complex-finetune complex-scratch; do
+        [[ -f "$out/$run/checkpoint.ckpt" ]] || continue
+        "$asl" eval --policy "$out/$run/checkpoint.ckpt" --world "$worlds/complex.json" --episodes 20 --json > "$out/eval_$run.json"
+      done ;;
+    explore)
+      for world in simple complex unknown; do
+        "$asl" explore --world "$worlds/$world.json" --policy "$out/complex-finetune/checkpoint.ckpt" --seconds 300 --seed 1 --out "$out/explore_$world" --json > "$out/explore_$world.json"
+      done ;;
+    figures)
+      "$figures" curves --out "$out/fig12_returns.png" --title "Episode return on simple.json" --window 100 \
+        "$out/simple-rppo=RPPO" "$out/simple-ppo=PPO" "$out/simple-d3qn=D3QN"
+      "$figures" curves --out "$out/fig13_avg_reward.png" --title "Average instantaneous reward on simple.json" --y avg_reward --window 100 \
+        "$out/simple-rppo=RPPO" "$out/simple-ppo=PPO" "$out/simple-d3qn=D3QN"
+      "$figures" curves --out "$out/transfer_returns.png" --title "complex.json: fine-tuned from simple.json vs from scratch" --window 100 \
+        "$out/complex-finetune=RPPO fine-tuned" "$out/complex-scratch=RPPO from scratch"
+      for world in simple complex unknown; do
+        "$figures" velocities --out "$out/velocities_$world.png" --title "Velocities, $world.json" "$out/explore_$world"
+      done ;;
+    export)
+      # the shipped policy: the fine-tuned network without its optimiser state
+      "$asl" export-policy --from "$out/complex-finetune/checkpoint.ckpt" --out "$out/rppo_simple_to_complex.ckpt" --json ;;
+    *) echo "unknown stage $stage" >&2; exit 2 ;;
+  esac
+done

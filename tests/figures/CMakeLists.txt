@@ -1,0 +1,1 @@
+asl_add_test(run_curves_test SOURCES run_curves_test.cpp LIBS asl_figures_data)
