@@ -10,6 +10,10 @@ set(ASL_RL_SOURCES
   src/checkpoint.cpp
   src/worker_pool.cpp
   src/trainer.cpp
+  src/d3qn_trainer.cpp
+  src/replay_buffer.cpp
+  src/training_common.cpp
+  src/training_run.cpp
   src/policy.cpp
   src/evaluate.cpp
   src/synthetic_env.cpp
@@ -23,10 +27,11 @@ set(ASL_RL_EXPLORATION_SOURCES
   src/exploration_run.cpp
 )
 
-# The two TUs that include torch.
+# The TUs that include torch.
 set(ASL_RL_TORCH_SOURCES
   src/network.cpp
   src/agent.cpp
+  src/q_agent.cpp
 )
 
 add_library(rl STATIC ${ASL_RL_SOURCES} ${ASL_RL_EXPLORATION_SOURCES} ${ASL_RL_TORCH_SOURCES})

@@ -1,5 +1,5 @@
-// asl train / asl finetune: train the exploration policy (PPO / RPPO) in a world, from scratch
-// or from another run's checkpoint (transfer learning).
+// asl train / asl finetune: train the exploration policy (PPO / RPPO / the D3QN baseline) in a
+// world, from scratch or from another run's checkpoint (transfer learning).
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -14,6 +14,7 @@
 #include "rl/checkpoint.h"
 #include "rl/exploration_run.h"
 #include "rl/trainer.h"
+#include "rl/training_run.h"
 #include "sim/robot_model.h"
 #include "sim/world_io.h"
 
@@ -171,7 +172,7 @@ int RunTraining(Arguments& arguments, bool finetune) {
   rl::PrepareProcessForTraining();
 
   ProgressBar bar(arguments.command(), static_cast<double>(run.trainer.total_steps));
-  rl::Trainer* trainer_pointer = nullptr;
+  rl::TrainingRun* trainer_pointer = nullptr;
   double last_return = std::nan("");
   rl::TrainerCallbacks callbacks;
   callbacks.on_episode = [&](const rl::EpisodeStats&) {
@@ -185,16 +186,17 @@ int RunTraining(Arguments& arguments, bool finetune) {
     bar.Update(static_cast<double>(stats.env_steps), detail);
     if (g_stop_requested.load() && trainer_pointer != nullptr) trainer_pointer->RequestStop();
   };
-  std::unique_ptr<rl::Trainer> trainer_owner;
+  std::unique_ptr<rl::TrainingRun> trainer_owner;
   try {
-    trainer_owner = std::make_unique<rl::Trainer>(
+    // PPO (rppo, ppo, conv) or D3QN (d3qn), by run.trainer.network.algo
+    trainer_owner = rl::MakeTrainingRun(
         run.trainer, rl::MakeExplorationEnvFactory(world, robot, env_options), callbacks);
   } catch (...) {
     // a bad source checkpoint or resume file: leave no folder behind that we made
     if (new_folder) std::filesystem::remove_all(out, error);
     throw;
   }
-  rl::Trainer& trainer = *trainer_owner;
+  rl::TrainingRun& trainer = *trainer_owner;
   SaveExplorationRun(out, run);
   trainer_pointer = &trainer;
   if (!json_output) {
@@ -258,8 +260,10 @@ int RunTraining(Arguments& arguments, bool finetune) {
 
 const bool registered_train = RegisterCommand({
     .name = "train",
-    .summary = "train the exploration policy (PPO / RPPO) in a world",
-    .usage = std::string("  --algo rppo|ppo|conv     network (default rppo)\n") + kTrainUsage +
+    .summary = "train the exploration policy (PPO / RPPO / D3QN) in a world",
+    .usage = std::string("  --algo rppo|ppo|conv|d3qn  network (default rppo; d3qn: the dueling\n"
+                         "                           double DQN baseline over 3 v x 5 omega)\n") +
+             kTrainUsage +
              kEnvFlagsUsage + "  --json                   print the summary as JSON\n",
     .run = [](Arguments& arguments) { return RunTraining(arguments, false); },
 });

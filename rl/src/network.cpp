@@ -34,6 +34,42 @@ std::string Shape(std::initializer_list<int64_t> dims) {
   return text;
 }
 
+// An MLP of Linear layers with ReLUs between them, `hidden_sizes` wide, ending in `outputs`.
+torch::nn::Sequential MakeMlp(int inputs, const std::vector<int>& hidden_sizes, int outputs) {
+  torch::nn::Sequential head;
+  int width = inputs;
+  for (int hidden : hidden_sizes) {
+    head->push_back(torch::nn::Linear(width, hidden));
+    head->push_back(torch::nn::ReLU());
+    width = hidden;
+  }
+  head->push_back(torch::nn::Linear(width, outputs));
+  return head;
+}
+
+// Orthogonal weights (gain √2, the last layer `output_gain`), zero biases.
+void InitializeMlp(torch::nn::Sequential& head, double output_gain, std::mt19937_64& rng) {
+  torch::NoGradGuard no_grad;
+  const size_t count = head->size();
+  for (size_t i = 0; i < count; ++i) {
+    auto* linear = head[i]->as<torch::nn::Linear>();
+    if (linear == nullptr) continue;
+    OrthogonalInit(linear->weight, i + 1 == count ? output_gain : std::sqrt(2.0), rng);
+    linear->bias.zero_();
+  }
+}
+
+// One row per Linear layer of `head`, named "<prefix>.<index>".
+void DescribeMlp(NetworkSummary& summary, const std::string& prefix,
+                 torch::nn::Sequential head) {  // a handle: the copy shares the modules
+  for (size_t i = 0; i < head->size(); ++i) {
+    const auto* linear = head[i]->as<torch::nn::Linear>();
+    if (linear == nullptr) continue;
+    const int64_t in = linear->options.in_features(), out = linear->options.out_features();
+    AddLayerRow(summary, prefix + "." + std::to_string(i), Shape({out}), linear, 2 * in * out);
+  }
+}
+
 }  // namespace
 
 void OrthogonalInit(torch::Tensor weight, double gain, std::mt19937_64& rng) {
@@ -98,8 +134,8 @@ void RelationalBlockImpl::Initialize(std::mt19937_64& rng) {
   mlp2->bias.zero_();
 }
 
-ActorCriticImpl::ActorCriticImpl(const NetworkOptions& options_in, const NetworkInput& input_in)
-    : options(options_in), input(input_in) {
+void ConvTrunk::RegisterTrunk(torch::nn::Module& owner, const NetworkOptions& options,
+                              const NetworkInput& input) {
   using torch::nn::Conv2dOptions;
   conv1_h = ConvOut(input.height, 8, 4, 0);
   conv1_w = ConvOut(input.width, 8, 4, 0);
@@ -112,17 +148,91 @@ ActorCriticImpl::ActorCriticImpl(const NetworkOptions& options_in, const Network
                      "28x28 pixels)");
   }
   const int c1 = options.conv1_channels, c2 = options.conv2_channels, c3 = options.conv3_channels;
-  conv1 =
-      register_module("conv1", torch::nn::Conv2d(Conv2dOptions(input.channels, c1, 8).stride(4)));
-  conv2 = register_module("conv2", torch::nn::Conv2d(Conv2dOptions(c1, c2, 4).stride(2)));
+  conv1 = owner.register_module("conv1",
+                                torch::nn::Conv2d(Conv2dOptions(input.channels, c1, 8).stride(4)));
+  conv2 = owner.register_module("conv2", torch::nn::Conv2d(Conv2dOptions(c1, c2, 4).stride(2)));
   if (options.algo == Algo::kConv) {
-    conv3 = register_module("conv3", torch::nn::Conv2d(Conv2dOptions(c2, c3, 3).padding(1)));
+    conv3 = owner.register_module("conv3", torch::nn::Conv2d(Conv2dOptions(c2, c3, 3).padding(1)));
   } else {
-    conv3_depthwise = register_module(
+    conv3_depthwise = owner.register_module(
         "conv3_depthwise", torch::nn::Conv2d(Conv2dOptions(c2, c2, 3).padding(1).groups(c2)));
     conv3_pointwise =
-        register_module("conv3_pointwise", torch::nn::Conv2d(Conv2dOptions(c2, c3, 1)));
+        owner.register_module("conv3_pointwise", torch::nn::Conv2d(Conv2dOptions(c2, c3, 1)));
   }
+}
+
+torch::Tensor ConvTrunk::TrunkForward(const torch::Tensor& images) {
+  torch::Tensor x = torch::relu(conv1->forward(images));
+  x = torch::relu(conv2->forward(x));
+  if (conv3) return torch::relu(conv3->forward(x));
+  x = torch::relu(conv3_depthwise->forward(x));
+  return torch::relu(conv3_pointwise->forward(x));
+}
+
+void ConvTrunk::InitializeTrunk(std::mt19937_64& rng) {
+  torch::NoGradGuard no_grad;
+  auto init_conv = [&](const torch::nn::Conv2d& conv) {
+    if (!conv) return;
+    OrthogonalInit(conv->weight, std::sqrt(2.0), rng);
+    conv->bias.zero_();
+  };
+  init_conv(conv1);
+  init_conv(conv2);
+  init_conv(conv3);
+  init_conv(conv3_depthwise);
+  init_conv(conv3_pointwise);
+}
+
+void ConvTrunk::DescribeTrunk(const NetworkOptions& options, const NetworkInput& input,
+                              NetworkSummary& summary) const {
+  const int64_t entities = static_cast<int64_t>(conv2_h) * conv2_w;
+  const int c1 = options.conv1_channels, c2 = options.conv2_channels, c3 = options.conv3_channels;
+  AddLayerRow(summary, "conv1", Shape({c1, conv1_h, conv1_w}), conv1.get(),
+              2LL * c1 * conv1_h * conv1_w * input.channels * 64);
+  AddLayerRow(summary, "conv2", Shape({c2, conv2_h, conv2_w}), conv2.get(),
+              2LL * c2 * entities * c1 * 16);
+  if (conv3) {
+    AddLayerRow(summary, "conv3", Shape({c3, conv2_h, conv2_w}), conv3.get(),
+                2LL * c3 * entities * c2 * 9);
+  } else {
+    AddLayerRow(summary, "conv3_depthwise", Shape({c2, conv2_h, conv2_w}), conv3_depthwise.get(),
+                2LL * c2 * entities * 9);
+    AddLayerRow(summary, "conv3_pointwise", Shape({c3, conv2_h, conv2_w}), conv3_pointwise.get(),
+                2LL * c3 * entities * c2);
+  }
+}
+
+void AddLayerRow(NetworkSummary& summary, std::string name, std::string output,
+                 const torch::nn::Module* module, int64_t flops) {
+  LayerInfo row;
+  row.name = std::move(name);
+  row.output = std::move(output);
+  if (module != nullptr) {
+    row.weights = Count(*module, true);
+    row.parameters = Count(*module, false);
+  }
+  row.flops = flops;
+  summary.layers.push_back(row);
+}
+
+void TotalLayerRows(NetworkSummary& summary) {
+  summary.parameters = 0;
+  summary.flops = 0;
+  for (const LayerInfo& row : summary.layers) {
+    summary.parameters += row.parameters;
+    summary.flops += row.flops;
+  }
+}
+
+ActorCriticImpl::ActorCriticImpl(const NetworkOptions& options_in, const NetworkInput& input_in)
+    : options(options_in), input(input_in) {
+  if (options.algo == Algo::kD3qn) {
+    throw InputError(
+        "network: d3qn is a Q network over discrete actions, not an actor-critic (train it with "
+        "rl::MakeTrainingRun or rl::D3qnTrainer)");
+  }
+  RegisterTrunk(*this, options, input);
+  const int c3 = options.conv3_channels;
   const int entities = conv2_h * conv2_w;
   const bool use_relational = options.algo != Algo::kPpo && options.relational_blocks > 0;
   entity_size = use_relational ? c3 + 2 : c3;
@@ -146,32 +256,14 @@ ActorCriticImpl::ActorCriticImpl(const NetworkOptions& options_in, const Network
   }
   coordinates = register_buffer("coordinates", coordinates);
 
-  auto make_head = [&](int outputs) {
-    torch::nn::Sequential head;
-    int width = feature_size;
-    for (int hidden : options.hidden_sizes) {
-      head->push_back(torch::nn::Linear(width, hidden));
-      head->push_back(torch::nn::ReLU());
-      width = hidden;
-    }
-    head->push_back(torch::nn::Linear(width, outputs));
-    return head;
-  };
-  actor = register_module("actor", make_head(2));
-  critic = register_module("critic", make_head(1));
+  actor = register_module("actor", MakeMlp(feature_size, options.hidden_sizes, 2));
+  critic = register_module("critic", MakeMlp(feature_size, options.hidden_sizes, 1));
   log_std = register_parameter("log_std", torch::full({2}, options.initial_log_std));
 }
 
 ActorCriticImpl::Output ActorCriticImpl::forward(const torch::Tensor& images,
                                                  const torch::Tensor& states) {
-  torch::Tensor x = torch::relu(conv1(images));
-  x = torch::relu(conv2(x));
-  if (conv3) {
-    x = torch::relu(conv3(x));
-  } else {
-    x = torch::relu(conv3_depthwise(x));
-    x = torch::relu(conv3_pointwise(x));
-  }
+  const torch::Tensor x = TrunkForward(images);
   const int64_t batch = x.size(0);
   torch::Tensor features;
   if (relational->size() > 0) {
@@ -201,29 +293,10 @@ ActorCriticImpl::Output ActorCriticImpl::forward(const torch::Tensor& images,
 
 void ActorCriticImpl::Initialize(std::mt19937_64& rng) {
   torch::NoGradGuard no_grad;
-  const double relu_gain = std::sqrt(2.0);
-  auto init_conv = [&](torch::nn::Conv2d& conv) {
-    if (!conv) return;
-    OrthogonalInit(conv->weight, relu_gain, rng);
-    conv->bias.zero_();
-  };
-  init_conv(conv1);
-  init_conv(conv2);
-  init_conv(conv3);
-  init_conv(conv3_depthwise);
-  init_conv(conv3_pointwise);
+  InitializeTrunk(rng);
   for (const auto& block : *relational) block->as<RelationalBlock>()->Initialize(rng);
-  auto init_head = [&](torch::nn::Sequential& head, double output_gain) {
-    const size_t count = head->size();
-    for (size_t i = 0; i < count; ++i) {
-      auto* linear = head[i]->as<torch::nn::Linear>();
-      if (linear == nullptr) continue;
-      OrthogonalInit(linear->weight, i + 1 == count ? output_gain : relu_gain, rng);
-      linear->bias.zero_();
-    }
-  };
-  init_head(actor, 0.01);
-  init_head(critic, 1.0);
+  InitializeMlp(actor, 0.01, rng);
+  InitializeMlp(critic, 1.0, rng);
   log_std.fill_(options.initial_log_std);
 }
 
@@ -240,28 +313,9 @@ NetworkSummary ActorCriticImpl::Describe() const {
   const int64_t entities = static_cast<int64_t>(conv2_h) * conv2_w;
   auto add = [&](std::string name, std::string output, const torch::nn::Module* module,
                  int64_t flops) {
-    LayerInfo row;
-    row.name = std::move(name);
-    row.output = std::move(output);
-    if (module != nullptr) {
-      row.weights = Count(*module, true);
-      row.parameters = Count(*module, false);
-    }
-    row.flops = flops;
-    summary.layers.push_back(row);
+    AddLayerRow(summary, std::move(name), std::move(output), module, flops);
   };
-  const int c1 = options.conv1_channels, c2 = options.conv2_channels, c3 = options.conv3_channels;
-  add("conv1", Shape({c1, conv1_h, conv1_w}), conv1.get(),
-      2LL * c1 * conv1_h * conv1_w * input.channels * 64);
-  add("conv2", Shape({c2, conv2_h, conv2_w}), conv2.get(), 2LL * c2 * entities * c1 * 16);
-  if (conv3) {
-    add("conv3", Shape({c3, conv2_h, conv2_w}), conv3.get(), 2LL * c3 * entities * c2 * 9);
-  } else {
-    add("conv3_depthwise", Shape({c2, conv2_h, conv2_w}), conv3_depthwise.get(),
-        2LL * c2 * entities * 9);
-    add("conv3_pointwise", Shape({c3, conv2_h, conv2_w}), conv3_pointwise.get(),
-        2LL * c3 * entities * c2);
-  }
+  DescribeTrunk(options, input, summary);
   torch::nn::ModuleList blocks = relational;  // a non-const handle to the same modules
   for (size_t b = 0; b < blocks->size(); ++b) {
     const auto* block = blocks[b]->as<RelationalBlock>();
@@ -282,23 +336,78 @@ NetworkSummary ActorCriticImpl::Describe() const {
     add(prefix + "mlp2", entity_shape, block->mlp2.get(), 2 * entities * hidden * entity_size);
     add(prefix + "norm", entity_shape, block->norm.get(), 0);
   }
-  auto add_head = [&](const std::string& prefix, torch::nn::Sequential head) {
-    for (size_t i = 0; i < head->size(); ++i) {
-      const auto* linear = head[i]->as<torch::nn::Linear>();
-      if (linear == nullptr) continue;
-      const int64_t in = linear->options.in_features(), out = linear->options.out_features();
-      add(prefix + "." + std::to_string(i), Shape({out}), linear, 2 * in * out);
-    }
-  };
-  add_head("actor", actor);
-  add_head("critic", critic);
+  DescribeMlp(summary, "actor", actor);
+  DescribeMlp(summary, "critic", critic);
   add("log_std", "2", nullptr, 0);
   summary.layers.back().parameters = log_std.numel();
-  for (const LayerInfo& row : summary.layers) {
-    summary.parameters += row.parameters;
-    summary.flops += row.flops;
-  }
+  TotalLayerRows(summary);
   summary.entities = static_cast<int>(entities);
+  summary.feature_size = feature_size;
+  return summary;
+}
+
+torch::Tensor CombineDueling(const torch::Tensor& value, const torch::Tensor& advantages) {
+  const torch::Tensor v = value.dim() == 1 ? value.unsqueeze(1) : value;
+  return v + advantages - advantages.mean(1, /*keepdim=*/true);
+}
+
+torch::Tensor DqnTargets(const torch::Tensor& rewards, const torch::Tensor& terminal,
+                         const torch::Tensor& next_q_online, const torch::Tensor& next_q_target,
+                         double gamma, bool double_q) {
+  torch::NoGradGuard no_grad;
+  torch::Tensor next_value;
+  if (double_q) {
+    // the online net picks the action, the target net values it (van Hasselt et al. 2016)
+    const torch::Tensor best = next_q_online.argmax(1, /*keepdim=*/true);
+    next_value = next_q_target.gather(1, best).squeeze(1);
+  } else {
+    next_value = std::get<0>(next_q_target.max(1));
+  }
+  return rewards + gamma * (1.0 - terminal) * next_value;
+}
+
+torch::Tensor HuberLoss(const torch::Tensor& error, double delta) {
+  const torch::Tensor magnitude = error.abs();
+  const torch::Tensor quadratic = torch::clamp_max(magnitude, delta);
+  const torch::Tensor linear = magnitude - quadratic;
+  return (0.5 * quadratic * quadratic + delta * linear).mean();
+}
+
+DuelingQImpl::DuelingQImpl(const NetworkOptions& options_in, const NetworkInput& input_in,
+                           bool dueling_in)
+    : options(options_in), input(input_in), dueling(dueling_in) {
+  if (options.algo != Algo::kD3qn) {
+    throw InputError("network: the dueling Q network is the d3qn network (algo is '" +
+                     ToString(options.algo) + "')");
+  }
+  RegisterTrunk(*this, options, input);
+  feature_size = conv2_h * conv2_w * options.conv3_channels + input.state_size;
+  if (dueling) value = register_module("value", MakeMlp(feature_size, options.hidden_sizes, 1));
+  advantage = register_module("advantage",
+                              MakeMlp(feature_size, options.hidden_sizes, options.num_actions));
+}
+
+torch::Tensor DuelingQImpl::forward(const torch::Tensor& images, const torch::Tensor& states) {
+  torch::Tensor features = TrunkForward(images).flatten(1);
+  if (input.state_size > 0) features = torch::cat({features, states}, 1);
+  const torch::Tensor advantages = advantage->forward(features);
+  if (!dueling) return advantages;
+  return CombineDueling(value->forward(features), advantages);
+}
+
+void DuelingQImpl::Initialize(std::mt19937_64& rng) {
+  InitializeTrunk(rng);
+  if (dueling) InitializeMlp(value, 1.0, rng);
+  InitializeMlp(advantage, 0.01, rng);
+}
+
+NetworkSummary DuelingQImpl::Describe() const {
+  NetworkSummary summary;
+  DescribeTrunk(options, input, summary);
+  if (dueling) DescribeMlp(summary, "value", value);
+  DescribeMlp(summary, "advantage", advantage);
+  TotalLayerRows(summary);
+  summary.entities = conv2_h * conv2_w;
   summary.feature_size = feature_size;
   return summary;
 }
@@ -306,6 +415,10 @@ NetworkSummary ActorCriticImpl::Describe() const {
 }  // namespace internal
 
 NetworkSummary DescribeNetwork(const NetworkOptions& options, const NetworkInput& input) {
+  if (options.algo == Algo::kD3qn) {
+    internal::DuelingQ network(options, input);
+    return network->Describe();
+  }
   internal::ActorCritic network(options, input);
   return network->Describe();
 }

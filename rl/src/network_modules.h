@@ -35,8 +35,38 @@ class RelationalBlockImpl : public torch::nn::Module {
 };
 TORCH_MODULE(RelationalBlock);
 
+/// The convolutional trunk shared by every network: conv 8×8/4 → ReLU → conv 4×4/2 → ReLU →
+/// (depthwise 3×3 → ReLU → pointwise 1×1, or a conventional 3×3 for `conv`) → ReLU.
+/// A base of the network modules rather than a submodule of its own, so that its layers are
+/// registered on the owner as "conv1", "conv2", "conv3*": checkpoints keep their tensor names,
+/// and transfer by name copies the trunk between the actor-critic and the Q network.
+struct ConvTrunk {
+  /// Registers the layers on `owner` and computes the feature-map sizes.
+  /// @throws InputError when the image is too small for the convolutions.
+  void RegisterTrunk(torch::nn::Module& owner, const NetworkOptions& options,
+                     const NetworkInput& input);
+  /// images (B, C, H, W) -> features (B, conv3_channels, conv2_h, conv2_w), after the ReLU.
+  torch::Tensor TrunkForward(const torch::Tensor& images);
+  /// Orthogonal weights (gain √2), zero biases.
+  void InitializeTrunk(std::mt19937_64& rng);
+  /// Appends the trunk's rows (conv1, conv2, conv3*) to `summary.layers`.
+  void DescribeTrunk(const NetworkOptions& options, const NetworkInput& input,
+                     NetworkSummary& summary) const;
+
+  int conv1_h = 0, conv1_w = 0, conv2_h = 0, conv2_w = 0;  ///< feature-map sizes
+  torch::nn::Conv2d conv1{nullptr}, conv2{nullptr};
+  torch::nn::Conv2d conv3_depthwise{nullptr}, conv3_pointwise{nullptr};  ///< rppo, ppo, d3qn
+  torch::nn::Conv2d conv3{nullptr};                                      ///< conv
+};
+
+/// Appends one row to `summary.layers` (weights and parameters counted from `module`, if any).
+void AddLayerRow(NetworkSummary& summary, std::string name, std::string output,
+                 const torch::nn::Module* module, int64_t flops);
+/// Sums the rows into `summary.parameters` and `summary.flops`.
+void TotalLayerRows(NetworkSummary& summary);
+
 /// The shared convolutional trunk, relational block(s), and separate actor and critic MLPs.
-class ActorCriticImpl : public torch::nn::Module {
+class ActorCriticImpl : public torch::nn::Module, public ConvTrunk {
  public:
   ActorCriticImpl(const NetworkOptions& options, const NetworkInput& input);
 
@@ -59,17 +89,53 @@ class ActorCriticImpl : public torch::nn::Module {
 
   NetworkOptions options;
   NetworkInput input;
-  int conv1_h = 0, conv1_w = 0, conv2_h = 0, conv2_w = 0;  ///< feature-map sizes
   int entity_size = 0;   ///< channels (+2 coordinates when relational)
   int feature_size = 0;  ///< input size of the actor and critic MLPs
-  torch::nn::Conv2d conv1{nullptr}, conv2{nullptr};
-  torch::nn::Conv2d conv3_depthwise{nullptr}, conv3_pointwise{nullptr};  ///< rppo, ppo
-  torch::nn::Conv2d conv3{nullptr};                                      ///< conv
   torch::nn::ModuleList relational{nullptr};
   torch::nn::Sequential actor{nullptr}, critic{nullptr};
   torch::Tensor log_std;
   torch::Tensor coordinates;  ///< (N, 2) buffer of entity (x, y)
 };
 TORCH_MODULE(ActorCritic);
+
+/// Q(s, ·) = V(s) + A(s, ·) − mean_a A(s, a): the dueling combination (Wang et al. 2016).
+/// value (B) or (B, 1), advantages (B, A) -> (B, A).
+torch::Tensor CombineDueling(const torch::Tensor& value, const torch::Tensor& advantages);
+
+/// The double-DQN target y = r + γ·(1 − terminal)·Q_target(s', argmax_a Q_online(s', a)) with
+/// `double_q`, else r + γ·(1 − terminal)·max_a Q_target(s', a). rewards, terminal (B) (1 for
+/// a true terminal state, 0 otherwise, also for a time-limit truncation), next_q_online and
+/// next_q_target (B, A) -> (B), without gradient.
+torch::Tensor DqnTargets(const torch::Tensor& rewards, const torch::Tensor& terminal,
+                         const torch::Tensor& next_q_online, const torch::Tensor& next_q_target,
+                         double gamma, bool double_q);
+
+/// Mean Huber loss of `error` (quadratic within ±delta, linear outside, slope delta).
+torch::Tensor HuberLoss(const torch::Tensor& error, double delta);
+
+/// The D3QN network: the trunk (as `ppo`, features flattened) [+ state vector] → a value MLP
+/// (hidden_sizes) → V(s), and a separate advantage MLP (hidden_sizes) → A(s, ·) over
+/// options.num_actions actions; combined by CombineDueling (or the advantage stream alone is Q
+/// when `dueling` is off). Layer names: conv*, "value.*", "advantage.*".
+class DuelingQImpl : public torch::nn::Module, public ConvTrunk {
+ public:
+  DuelingQImpl(const NetworkOptions& options, const NetworkInput& input, bool dueling = true);
+
+  /// images (B, C, H, W), states (B, S) or undefined when S = 0 -> Q values (B, num_actions).
+  torch::Tensor forward(const torch::Tensor& images, const torch::Tensor& states);
+
+  /// Orthogonal weights (gain √2 in hidden layers, 1 for V, 0.01 for A), zero biases.
+  void Initialize(std::mt19937_64& rng);
+
+  NetworkSummary Describe() const;
+
+  NetworkOptions options;
+  NetworkInput input;
+  bool dueling = true;
+  int feature_size = 0;                      ///< input size of the two MLPs
+  torch::nn::Sequential value{nullptr};      ///< → 1 (registered only when dueling)
+  torch::nn::Sequential advantage{nullptr};  ///< → num_actions
+};
+TORCH_MODULE(DuelingQ);
 
 }  // namespace asl::rl::internal

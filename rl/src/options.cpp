@@ -16,7 +16,7 @@ struct Names {
 };
 
 constexpr Names<Algo> kAlgoNames[] = {
-    {Algo::kRppo, "rppo"}, {Algo::kPpo, "ppo"}, {Algo::kConv, "conv"}};
+    {Algo::kRppo, "rppo"}, {Algo::kPpo, "ppo"}, {Algo::kConv, "conv"}, {Algo::kD3qn, "d3qn"}};
 constexpr Names<EntityReduction> kReductionNames[] = {{EntityReduction::kFlatten, "flatten"},
                                                       {EntityReduction::kMaxPool, "max_pool"},
                                                       {EntityReduction::kMeanPool, "mean_pool"}};
@@ -115,6 +115,39 @@ void Validate(const TrainerOptions& o) {
   Check(p.adam_beta2 >= 0 && p.adam_beta2 < 1, "ppo.adam_beta2", "must be in [0, 1)", p.adam_beta2);
   Check(p.adam_epsilon > 0, "ppo.adam_epsilon", "must be > 0", p.adam_epsilon);
   Check(std::isfinite(p.max_grad_norm), "ppo.max_grad_norm", "must be finite", p.max_grad_norm);
+  Check(n.num_actions >= 1 && n.num_actions <= 1024, "network.num_actions", "must be in [1, 1024]",
+        n.num_actions);
+  const D3qnOptions& d = o.d3qn;
+  Check(d.replay_capacity >= 2, "d3qn.replay_capacity", "must be >= 2", d.replay_capacity);
+  Check(d.warmup_steps >= 0, "d3qn.warmup_steps", "must be >= 0",
+        static_cast<double>(d.warmup_steps));
+  Check(d.train_every_steps >= 1, "d3qn.train_every_steps", "must be >= 1", d.train_every_steps);
+  Check(d.gradient_steps >= 1, "d3qn.gradient_steps", "must be >= 1", d.gradient_steps);
+  Check(d.batch_size >= 1, "d3qn.batch_size", "must be >= 1", d.batch_size);
+  Check(d.steps_per_update >= 1, "d3qn.steps_per_update", "must be >= 1", d.steps_per_update);
+  Check(d.gamma >= 0 && d.gamma <= 1, "d3qn.gamma", "must be in [0, 1]", d.gamma);
+  Check(d.learning_rate > 0 && d.learning_rate < 1, "d3qn.learning_rate", "must be in (0, 1)",
+        d.learning_rate);
+  Check(d.learning_rate_final > 0 && d.learning_rate_final <= d.learning_rate,
+        "d3qn.learning_rate_final", "must be in (0, learning_rate]", d.learning_rate_final);
+  Check(d.adam_beta1 >= 0 && d.adam_beta1 < 1, "d3qn.adam_beta1", "must be in [0, 1)",
+        d.adam_beta1);
+  Check(d.adam_beta2 >= 0 && d.adam_beta2 < 1, "d3qn.adam_beta2", "must be in [0, 1)",
+        d.adam_beta2);
+  Check(d.adam_epsilon > 0, "d3qn.adam_epsilon", "must be > 0", d.adam_epsilon);
+  Check(d.huber_delta > 0 && std::isfinite(d.huber_delta), "d3qn.huber_delta", "must be > 0",
+        d.huber_delta);
+  Check(std::isfinite(d.max_grad_norm), "d3qn.max_grad_norm", "must be finite", d.max_grad_norm);
+  Check(d.target_update_every_steps >= 1, "d3qn.target_update_every_steps", "must be >= 1",
+        static_cast<double>(d.target_update_every_steps));
+  Check(d.target_tau >= 0 && d.target_tau <= 1, "d3qn.target_tau", "must be in [0, 1]",
+        d.target_tau);
+  Check(d.epsilon_start >= 0 && d.epsilon_start <= 1, "d3qn.epsilon_start", "must be in [0, 1]",
+        d.epsilon_start);
+  Check(d.epsilon_final >= 0 && d.epsilon_final <= d.epsilon_start, "d3qn.epsilon_final",
+        "must be in [0, epsilon_start]", d.epsilon_final);
+  Check(d.epsilon_decay_fraction >= 0 && d.epsilon_decay_fraction <= 1,
+        "d3qn.epsilon_decay_fraction", "must be in [0, 1]", d.epsilon_decay_fraction);
   Check(o.transfer.freeze_trunk_updates >= 0, "transfer.freeze_trunk_updates", "must be >= 0",
         o.transfer.freeze_trunk_updates);
 }
@@ -122,6 +155,7 @@ void Validate(const TrainerOptions& o) {
 nlohmann::json ToJson(const TrainerOptions& o) {
   const NetworkOptions& n = o.network;
   const PpoOptions& p = o.ppo;
+  const D3qnOptions& d = o.d3qn;
   return {
       {"seed", o.seed},
       {"total_steps", o.total_steps},
@@ -143,7 +177,8 @@ nlohmann::json ToJson(const TrainerOptions& o) {
         {"relational_mlp_hidden", n.relational_mlp_hidden},
         {"reduction", ToString(n.reduction)},
         {"hidden_sizes", n.hidden_sizes},
-        {"initial_log_std", n.initial_log_std}}},
+        {"initial_log_std", n.initial_log_std},
+        {"num_actions", n.num_actions}}},
       {"observation",
        {{"frame_stack", o.observation.frame_stack}, {"use_state", o.observation.use_state}}},
       {"ppo",
@@ -165,6 +200,28 @@ nlohmann::json ToJson(const TrainerOptions& o) {
         {"adam_epsilon", p.adam_epsilon},
         {"max_grad_norm", p.max_grad_norm},
         {"normalize_advantages", p.normalize_advantages}}},
+      {"d3qn",
+       {{"replay_capacity", d.replay_capacity},
+        {"warmup_steps", d.warmup_steps},
+        {"train_every_steps", d.train_every_steps},
+        {"gradient_steps", d.gradient_steps},
+        {"batch_size", d.batch_size},
+        {"steps_per_update", d.steps_per_update},
+        {"gamma", d.gamma},
+        {"learning_rate", d.learning_rate},
+        {"learning_rate_final", d.learning_rate_final},
+        {"adam_beta1", d.adam_beta1},
+        {"adam_beta2", d.adam_beta2},
+        {"adam_epsilon", d.adam_epsilon},
+        {"huber_delta", d.huber_delta},
+        {"max_grad_norm", d.max_grad_norm},
+        {"target_update_every_steps", d.target_update_every_steps},
+        {"target_tau", d.target_tau},
+        {"epsilon_start", d.epsilon_start},
+        {"epsilon_final", d.epsilon_final},
+        {"epsilon_decay_fraction", d.epsilon_decay_fraction},
+        {"double_q", d.double_q},
+        {"dueling", d.dueling}}},
       {"transfer",
        {{"source_checkpoint", o.transfer.source_checkpoint},
         {"freeze_trunk_updates", o.transfer.freeze_trunk_updates}}},
@@ -215,6 +272,7 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
       }
     }
     d.initial_log_std = n.Number("initial_log_std", d.initial_log_std);
+    d.num_actions = static_cast<int>(n.Integer("num_actions", d.num_actions));
     n.Finish();
   }
   if (top.Has("observation")) {
@@ -245,6 +303,33 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
     p.adam_epsilon = q.Number("adam_epsilon", p.adam_epsilon);
     p.max_grad_norm = q.Number("max_grad_norm", p.max_grad_norm);
     p.normalize_advantages = q.Bool("normalize_advantages", p.normalize_advantages);
+    q.Finish();
+  }
+  if (top.Has("d3qn")) {
+    JsonObject q = top.Object("d3qn");
+    D3qnOptions& d = o.d3qn;
+    d.replay_capacity = static_cast<int>(q.Integer("replay_capacity", d.replay_capacity));
+    d.warmup_steps = q.Integer("warmup_steps", d.warmup_steps);
+    d.train_every_steps = static_cast<int>(q.Integer("train_every_steps", d.train_every_steps));
+    d.gradient_steps = static_cast<int>(q.Integer("gradient_steps", d.gradient_steps));
+    d.batch_size = static_cast<int>(q.Integer("batch_size", d.batch_size));
+    d.steps_per_update = static_cast<int>(q.Integer("steps_per_update", d.steps_per_update));
+    d.gamma = q.Number("gamma", d.gamma);
+    d.learning_rate = q.Number("learning_rate", d.learning_rate);
+    d.learning_rate_final = q.Number("learning_rate_final", d.learning_rate_final);
+    d.adam_beta1 = q.Number("adam_beta1", d.adam_beta1);
+    d.adam_beta2 = q.Number("adam_beta2", d.adam_beta2);
+    d.adam_epsilon = q.Number("adam_epsilon", d.adam_epsilon);
+    d.huber_delta = q.Number("huber_delta", d.huber_delta);
+    d.max_grad_norm = q.Number("max_grad_norm", d.max_grad_norm);
+    d.target_update_every_steps =
+        q.Integer("target_update_every_steps", d.target_update_every_steps);
+    d.target_tau = q.Number("target_tau", d.target_tau);
+    d.epsilon_start = q.Number("epsilon_start", d.epsilon_start);
+    d.epsilon_final = q.Number("epsilon_final", d.epsilon_final);
+    d.epsilon_decay_fraction = q.Number("epsilon_decay_fraction", d.epsilon_decay_fraction);
+    d.double_q = q.Bool("double_q", d.double_q);
+    d.dueling = q.Bool("dueling", d.dueling);
     q.Finish();
   }
   if (top.Has("transfer")) {

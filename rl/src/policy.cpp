@@ -6,13 +6,16 @@
 #include "common/error.h"
 
 #include "agent.h"
+#include "q_agent.h"
 
 namespace asl::rl {
 
 struct Policy::Impl {
   Checkpoint checkpoint;  // without tensors after loading
   ObservationSpec spec;
-  std::unique_ptr<internal::Agent> agent;
+  std::unique_ptr<internal::Agent> agent;     // rppo, ppo, conv
+  std::unique_ptr<internal::QAgent> q_agent;  // d3qn
+  std::vector<float> q;                       // Q values of the last Act (d3qn)
   std::vector<float> stacked;
   bool empty = true;
   float value = 0.0f;
@@ -35,12 +38,18 @@ std::unique_ptr<Policy> Policy::Load(const std::filesystem::path& path) {
              .height = c.input.height,
              .width = c.input.width,
              .state_size = c.input.state_size};
-  im.agent = std::make_unique<internal::Agent>(c.options.network, c.options.ppo, c.input, 0);
   std::vector<NamedTensor> weights;
   for (const NamedTensor& t : c.tensors) {
     if (t.name.rfind("net.", 0) == 0) weights.push_back(t);
   }
-  im.agent->ImportTensors(weights, path.string());
+  if (c.options.network.algo == Algo::kD3qn) {
+    im.q_agent = std::make_unique<internal::QAgent>(c.options.network, c.options.d3qn, c.input, 0);
+    im.q_agent->ImportTensors(weights, path.string());
+    im.q.assign(static_cast<size_t>(im.q_agent->num_actions()), 0.0f);
+  } else {
+    im.agent = std::make_unique<internal::Agent>(c.options.network, c.options.ppo, c.input, 0);
+    im.agent->ImportTensors(weights, path.string());
+  }
   im.checkpoint.tensors.clear();
   im.stacked.assign(static_cast<size_t>(c.input.channels) * c.input.height * c.input.width, 0.0f);
   return policy;
@@ -49,7 +58,13 @@ std::unique_ptr<Policy> Policy::Load(const std::filesystem::path& path) {
 ObservationSpec Policy::env_spec() const { return impl_->spec; }
 const TrainerOptions& Policy::options() const { return impl_->checkpoint.options; }
 const TrainingProgress& Policy::progress() const { return impl_->checkpoint.progress; }
-NetworkSummary Policy::network_summary() const { return impl_->agent->Describe(); }
+NetworkSummary Policy::network_summary() const {
+  return impl_->q_agent ? impl_->q_agent->Describe() : impl_->agent->Describe();
+}
+int Policy::num_discrete_actions() const {
+  return impl_->q_agent ? impl_->q_agent->num_actions() : 0;
+}
+const std::vector<float>& Policy::last_q_values() const { return impl_->q; }
 double Policy::last_value() const { return impl_->value; }
 
 void Policy::Reset() { impl_->empty = true; }
@@ -76,6 +91,20 @@ Action Policy::Act(const Observation& obs, std::mt19937_64* rng) {
   } else {
     std::copy(im.stacked.begin() + frame, im.stacked.end(), im.stacked.begin());
     std::copy(obs.image.begin(), obs.image.end(), im.stacked.end() - frame);
+  }
+  if (im.q_agent) {
+    // d3qn: greedy in Q, or ε-greedy with the training's final ε when sampling
+    im.q_agent->Act(im.stacked.data(), obs.state.data(), 1, im.q.data());
+    const auto best = std::max_element(im.q.begin(), im.q.end());
+    im.value = *best;
+    Action action;
+    action.discrete = static_cast<int>(best - im.q.begin());
+    if (rng != nullptr &&
+        std::uniform_real_distribution<double>(0.0, 1.0)(*rng) < options().d3qn.epsilon_final) {
+      action.discrete =
+          std::uniform_int_distribution<int>(0, static_cast<int>(im.q.size()) - 1)(*rng);
+    }
+    return action;
   }
   float mean[2];
   im.agent->Act(im.stacked.data(), obs.state.data(), 1, mean, &im.value);

@@ -26,3 +26,10 @@ asl_add_test(exploration_test
     exploration_env_test.cpp
     exploration_run_test.cpp
   LIBS asl::rl)
+
+# The D3QN baseline: dueling and double-DQN arithmetic, the replay buffer, a learning run on a
+# discrete task, checkpoints, resume, and the Policy acting greedily in Q.
+asl_add_test(d3qn_test
+  SOURCES d3qn_test.cpp
+  LIBS asl::rl ${TORCH_LIBRARIES})
+target_include_directories(d3qn_test PRIVATE ${PROJECT_SOURCE_DIR}/rl/src)

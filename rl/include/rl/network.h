@@ -16,6 +16,9 @@
 /// MLP (400 → 200, ReLU) → action mean (2), and a separate critic MLP (400 → 200) → value;
 /// Gaussian with a state-independent log-std. `ppo` drops the relational block (the conv
 /// features are flattened); `conv` uses a conventional 3×3 conv instead of the separable one.
+/// `d3qn` (the D3QN baseline) keeps the `ppo` trunk and replaces actor and critic by a dueling
+/// Q head: a value MLP → V(s) and an advantage MLP → A(s, ·) over `num_actions` discrete
+/// actions, Q = V + A − mean A (layers "value.*", "advantage.*").
 
 namespace asl::rl {
 

@@ -14,11 +14,14 @@
 
 namespace asl::rl {
 
-/// Which network. Names as on the command line: "rppo", "ppo", "conv".
+/// Which network. Names as on the command line: "rppo", "ppo", "conv", "d3qn".
 enum class Algo {
   kRppo,  ///< conv trunk with a depthwise-separable 3×3 conv, relational block(s), actor/critic
   kPpo,   ///< the same without the relational block (conv features flattened)
   kConv,  ///< RPPO with a conventional 3×3 64→64 conv instead of the separable one
+  /// the D3QN baseline: the `ppo` trunk (flattened) feeding a dueling Q head over the Env's
+  /// discrete actions, trained by D3qnTrainer (dueling double DQN, replay, target network)
+  kD3qn,
 };
 
 /// How the entities leaving the relational block become one feature vector.
@@ -28,7 +31,7 @@ enum class EntityReduction {
   kMeanPool,  ///< element-wise mean over entities
 };
 
-/// "rppo" / "ppo" / "conv". @throws InputError listing the valid names.
+/// "rppo" / "ppo" / "conv" / "d3qn". @throws InputError listing the valid names.
 Algo ParseAlgo(const std::string& name);
 std::string ToString(Algo algo);
 /// "flatten" / "max_pool" / "mean_pool". @throws InputError listing the valid names.
@@ -48,6 +51,9 @@ struct NetworkOptions {
   EntityReduction reduction = EntityReduction::kFlatten;
   std::vector<int> hidden_sizes = {400, 200};  ///< actor and critic MLPs (separate), ReLU
   double initial_log_std = -0.5;  ///< state-independent log standard deviation of the Gaussian
+  /// d3qn: outputs of the Q head, one per discrete action; must equal the Env's
+  /// `num_discrete_actions()` (15: the exploration env's default 3 v × 5 ω grid)
+  int num_actions = 15;
 };
 
 /// What the network sees, on top of what the Env writes.
@@ -90,6 +96,38 @@ struct PpoOptions {
   bool normalize_advantages = true;  ///< zero mean, unit std over the whole rollout
 };
 
+/// The D3QN baseline (dueling double DQN, rl/d3qn_trainer.h). The defaults are sized for a
+/// budget of about 1 M env steps on 8 envs: ε falls from 1 to 0.05 over the first 20% of
+/// training, the replay keeps the last 100 k transitions (≈1.9 GB of 80×60 RGB-D bytes), and one
+/// gradient step of 64 samples per 32 env steps replays each transition twice. A gradient step
+/// costs 5 forward passes of 64 samples (≈4 GFLOP for 80×60 RGB-D): at DQN's usual replay ratio
+/// of 8 the learner alone would hold the run near 100 env steps/s on the 2 cores.
+struct D3qnOptions {
+  int replay_capacity = 100'000;      ///< transitions kept (summed over envs), oldest dropped first
+  int64_t warmup_steps = 10'000;      ///< env steps collected before the first gradient step
+  int train_every_steps = 32;         ///< env steps (summed over envs) between learning phases
+  int gradient_steps = 1;             ///< gradient steps per learning phase
+  int batch_size = 64;                ///< transitions per gradient step, drawn uniformly
+  int steps_per_update = 1024;        ///< env steps per update record (CSV row, callback)
+  double gamma = 0.99;                ///< discount
+  double learning_rate = 2.5e-4;      ///< Adam step size at the start
+  double learning_rate_final = 1e-4;  ///< at the end (linear decay over total_steps)
+  double adam_beta1 = 0.9;
+  double adam_beta2 = 0.999;
+  double adam_epsilon = 1e-5;
+  double huber_delta = 1.0;     ///< Huber (smooth L1) loss: quadratic within ±δ of the target
+  double max_grad_norm = 10.0;  ///< global gradient-norm clip; <= 0: no clipping
+  /// env steps between hard target-network copies (8000 = 250 gradient steps by default);
+  /// used when target_tau is 0
+  int64_t target_update_every_steps = 8'000;
+  double target_tau = 0.0;  ///< > 0: Polyak averaging θ' ← τθ + (1−τ)θ' after every gradient step
+  double epsilon_start = 1.0;           ///< ε of ε-greedy exploration at step 0
+  double epsilon_final = 0.05;          ///< ε after the decay (and of `--stochastic` evaluation)
+  double epsilon_decay_fraction = 0.2;  ///< ε decays linearly over this fraction of total_steps
+  bool double_q = true;  ///< double-DQN target (argmax by the online net); false: max of target
+  bool dueling = true;   ///< V(s) + A(s,a) − mean A; false: one plain Q stream (the A stream)
+};
+
 /// Fine-tuning from another run's checkpoint (transfer learning).
 struct TransferOptions {
   std::string source_checkpoint;  ///< empty: train from scratch
@@ -113,6 +151,7 @@ struct TrainerOptions {
   NetworkOptions network;
   ObservationOptions observation;
   PpoOptions ppo;
+  D3qnOptions d3qn;  ///< used when network.algo is d3qn
   TransferOptions transfer;
 };
 

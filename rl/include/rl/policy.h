@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "rl/checkpoint.h"
 #include "rl/env.h"
@@ -34,14 +35,21 @@ class Policy {
   void Reset();
 
   /// The action for `obs` (the Env's latest observation). Deterministic: the mean action
-  /// (evaluate with this, as the prototype showed sampled actions collide far more often).
-  /// With `rng` not null: a sample from the Gaussian, for stochastic evaluation.
+  /// (evaluate with this, as the prototype showed sampled actions collide far more often), or
+  /// for a d3qn policy the discrete action of largest Q (`Action::discrete`).
+  /// With `rng` not null: a sample from the Gaussian, for stochastic evaluation; for d3qn an
+  /// ε-greedy action with the ε training ended at (`d3qn.epsilon_final`).
   /// Not thread-safe (one Policy per thread).
   /// @throws InputError when `obs` does not have the sizes of env_spec().
   Action Act(const Observation& obs, std::mt19937_64* rng = nullptr);
 
-  /// The critic's value of the last observation given to Act().
+  /// The critic's value of the last observation given to Act() (d3qn: max_a Q).
   double last_value() const;
+
+  /// Discrete actions of a d3qn policy (its Q head's outputs); 0 for continuous policies.
+  int num_discrete_actions() const;
+  /// d3qn: Q(s, ·) of the last observation given to Act(); empty for continuous policies.
+  const std::vector<float>& last_q_values() const;
 
  private:
   Policy();

@@ -1,0 +1,50 @@
+#include "training_common.h"
+
+#include <cstdlib>
+#include <sstream>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+
+namespace asl::rl::internal {
+
+std::string RngToText(const std::mt19937_64& rng) {
+  std::ostringstream out;
+  out << rng;
+  return out.str();
+}
+
+void RngFromText(std::mt19937_64& rng, const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  in >> rng;
+  if (!in) throw InputError(source + ": rng: malformed generator state (the file is damaged)");
+}
+
+uint64_t EnvSeed(uint64_t seed, int n) {
+  uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (static_cast<uint64_t>(n) + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+void TruncateCsv(const std::filesystem::path& path, const char* header, int column, int64_t limit) {
+  std::string kept = std::string(header) + "\n";
+  if (std::filesystem::exists(path)) {
+    std::istringstream in(ReadFile(path));
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      std::istringstream fields(line);
+      std::string field;
+      for (int i = 0; i <= column && std::getline(fields, field, ','); ++i) {
+      }
+      char* end = nullptr;
+      const long long value = std::strtoll(field.c_str(), &end, 10);
+      if (end != field.c_str() && value < limit) kept += line + "\n";
+    }
+  }
+  WriteFileAtomically(path, kept);
+}
+
+}  // namespace asl::rl::internal
