@@ -184,6 +184,12 @@ int RunTraining(Arguments& arguments, bool finetune) {
     std::snprintf(detail, sizeof detail, "update %lld  return %.1f  %.0f steps/s",
                   static_cast<long long>(stats.update), last_return, stats.steps_per_s);
     bar.Update(static_cast<double>(stats.env_steps), detail);
+    if (stats.nan_restored) {
+      std::fprintf(stderr,
+                   "\nwarning: update %lld: a loss or gradient was not finite; the update was "
+                   "stopped and the weights and Adam state restored to those before it\n",
+                   static_cast<long long>(stats.update));
+    }
     if (g_stop_requested.load() && trainer_pointer != nullptr) trainer_pointer->RequestStop();
   };
   std::unique_ptr<rl::TrainingRun> trainer_owner;
@@ -235,7 +241,7 @@ int RunTraining(Arguments& arguments, bool finetune) {
       {"learner_gflops", summary.learner_gflops},
       {"sgemm_gflops", sgemm_gflops},
       {"learner_sgemm_fraction", sgemm_gflops > 0 ? summary.learner_gflops / sgemm_gflops : 0.0},
-      {"skipped_gradient_steps", summary.skipped_steps},
+      {"nan_restored_updates", summary.nan_restored_updates},
       {"last_mean_return",
        std::isfinite(last_return) ? nlohmann::json(last_return) : nlohmann::json()},
   };

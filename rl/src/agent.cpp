@@ -63,6 +63,36 @@ struct Agent::Impl {
     adam_steps.assign(params.size(), 0);
   }
 
+  // The parameters and the Adam state, copied: what an update restores after a blow-up.
+  struct Saved {
+    std::vector<torch::Tensor> params, adam_m, adam_v;
+    std::vector<int64_t> adam_steps;
+  };
+
+  Saved Save() const {
+    torch::NoGradGuard no_grad;
+    Saved saved;
+    for (size_t i = 0; i < params.size(); ++i) {
+      saved.params.push_back(params[i].detach().clone());
+      saved.adam_m.push_back(adam_m[i].clone());
+      saved.adam_v.push_back(adam_v[i].clone());
+    }
+    saved.adam_steps = adam_steps;
+    return saved;
+  }
+
+  // Copies back in place (the tensors stay registered in the network), bit for bit.
+  void Restore(const Saved& saved) {
+    torch::NoGradGuard no_grad;
+    for (size_t i = 0; i < params.size(); ++i) {
+      params[i].copy_(saved.params[i]);
+      adam_m[i].copy_(saved.adam_m[i]);
+      adam_v[i].copy_(saved.adam_v[i]);
+      if (params[i].grad().defined()) params[i].mutable_grad().zero_();
+    }
+    adam_steps = saved.adam_steps;
+  }
+
   // Adam (Kingma & Ba) with per-parameter step counts, so that parameters frozen for a while
   // (the trunk during transfer warm-up) start with correct bias correction when released.
   void AdamStep(double learning_rate, bool freeze_trunk) {
@@ -205,6 +235,9 @@ LearnerStats Agent::Update(const RolloutView& r, const UpdateSchedule& schedule,
     }
   }
 
+  // a blow-up anywhere in the update (a NaN reward, an overflowing ratio, weights gone bad in
+  // an earlier minibatch) puts everything back as it was before the update
+  const Impl::Saved before = im.Save();
   for (std::vector<int64_t>& indices : minibatches) {
     const torch::Tensor index =
         torch::from_blob(indices.data(), {static_cast<int64_t>(indices.size())}, torch::kLong);
@@ -228,10 +261,12 @@ LearnerStats Agent::Update(const RolloutView& r, const UpdateSchedule& schedule,
     const double grad_norm = torch::nn::utils::clip_grad_norm_(im.params, max_norm);
     const double total = loss.total.item<double>();
     stats.samples += static_cast<int64_t>(indices.size());
-    // a numerical blow-up is counted and the step skipped, never applied
+    // a numerical blow-up stops the update: restore, report, never apply
     if (!std::isfinite(total) || !std::isfinite(grad_norm)) {
-      ++stats.skipped_steps;
-      continue;
+      im.Restore(before);
+      stats.nan_restored = true;
+      stats.undone_steps = stats.gradient_steps;
+      break;
     }
     im.AdamStep(schedule.learning_rate, schedule.freeze_trunk);
     ++stats.gradient_steps;
@@ -251,6 +286,7 @@ LearnerStats Agent::Update(const RolloutView& r, const UpdateSchedule& schedule,
     stats.clip_fraction /= n;
     stats.grad_norm /= n;
   }
+  if (stats.nan_restored) stats.gradient_steps = 0;
   return stats;
 }
 

@@ -43,9 +43,13 @@ struct LearnerStats {
   double clip_fraction = 0.0;       ///< fraction of samples with |r − 1| > ε
   double grad_norm = 0.0;           ///< before clipping
   double explained_variance = 0.0;  ///< 1 − Var(R − V_old)/Var(R) over the rollout
-  int gradient_steps = 0;           ///< applied
-  int skipped_steps = 0;            ///< skipped because the loss or gradient was not finite
+  int gradient_steps = 0;           ///< applied and kept (0 when nan_restored)
   int64_t samples = 0;              ///< samples through forward + backward
+  /// A loss or gradient norm was not finite: the update stopped at that minibatch and the
+  /// weights and Adam state were restored, bit for bit, to what they were before the update.
+  /// The loss averages above are then those of the minibatches before the blow-up.
+  bool nan_restored = false;
+  int undone_steps = 0;  ///< gradient steps applied before the blow-up, then undone
 };
 
 class Agent {
@@ -63,7 +67,8 @@ class Agent {
   /// The state-independent log-std of the Gaussian.
   std::array<float, 2> log_std() const;
 
-  /// One PPO update over `rollout` (minibatches drawn with `rng`).
+  /// One PPO update over `rollout` (minibatches drawn with `rng`). A non-finite loss or
+  /// gradient norm stops it and restores the state from before it (LearnerStats::nan_restored).
   LearnerStats Update(const RolloutView& rollout, const UpdateSchedule& schedule,
                       std::mt19937_64& rng);
 

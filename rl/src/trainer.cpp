@@ -54,29 +54,46 @@ constexpr const char* kEpisodesHeader =
     "mean_abs_omega_radps";
 constexpr const char* kUpdatesHeader =
     "update,env_steps,episodes,policy_loss,value_loss,entropy,clip_epsilon,learning_rate,"
-    "approx_kl,clip_fraction,explained_variance,grad_norm,skipped_steps,trunk_frozen,mean_return,"
+    "approx_kl,clip_fraction,explained_variance,grad_norm,nan_restored,trunk_frozen,mean_return,"
     "steps_per_s,collect_steps_per_s,learner_gflops";
 
-// Keeps the header and the rows whose column `column` is below `limit` (resume: drop the rows
-// written after the checkpoint), rewritten atomically.
+// Keeps the header and the complete rows whose column `column` is below `limit` (resume: drop
+// the rows written after the checkpoint), rewritten atomically. A row with fewer fields than the
+// header, or without its newline, is the partial last write of a killed run and is dropped too.
 void TruncateCsv(const std::filesystem::path& path, const char* header, int column, int64_t limit) {
   std::string kept = std::string(header) + "\n";
+  const auto field_count = [](const std::string& line) {
+    return std::count(line.begin(), line.end(), ',') + 1;
+  };
+  const auto expected_fields = field_count(header);
   if (std::filesystem::exists(path)) {
     std::istringstream in(ReadFile(path));
     std::string line;
     std::getline(in, line);  // header
     while (std::getline(in, line)) {
-      if (line.empty()) continue;
+      if (line.empty() || in.eof() || field_count(line) != expected_fields) continue;
       std::istringstream fields(line);
       std::string field;
       for (int i = 0; i <= column && std::getline(fields, field, ','); ++i) {
       }
       char* end = nullptr;
       const long long value = std::strtoll(field.c_str(), &end, 10);
-      if (end != field.c_str() && value < limit) kept += line + "\n";
+      if (end != field.c_str() && *end == '\0' && value < limit) kept += line + "\n";
     }
   }
   WriteFileAtomically(path, kept);
+}
+
+// Removes "<file>.tmp.*", the temporaries of WriteFileAtomically that a run killed mid-write
+// leaves behind (the file itself is then still the previous complete version).
+void RemoveStaleTemporaries(const std::filesystem::path& folder, const char* file) {
+  const std::string prefix = std::string(file) + ".tmp.";
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) {
+      std::filesystem::remove(entry.path(), error);
+    }
+  }
 }
 
 }  // namespace
@@ -188,6 +205,9 @@ struct Trainer::Impl {
     std::filesystem::create_directories(options.run_dir);
     const auto episodes_path = RunPath(kEpisodesFile);
     const auto updates_path = RunPath(kUpdatesFile);
+    for (const char* file : {kCheckpointFile, kEpisodesFile, kUpdatesFile}) {
+      RemoveStaleTemporaries(options.run_dir, file);
+    }
     if (resuming) {
       TruncateCsv(episodes_path, kEpisodesHeader, 2, progress.updates);
       TruncateCsv(updates_path, kUpdatesHeader, 0, progress.updates + 1);
@@ -456,7 +476,7 @@ RunSummary Trainer::Impl::Run() {
     u.clip_fraction = learned.clip_fraction;
     u.explained_variance = learned.explained_variance;
     u.grad_norm = learned.grad_norm;
-    u.skipped_steps = learned.skipped_steps;
+    u.nan_restored = learned.nan_restored;
     u.trunk_frozen = schedule.freeze_trunk;
     u.mean_return =
         return_count > 0 ? return_sum / return_count : std::numeric_limits<double>::quiet_NaN();
@@ -466,13 +486,13 @@ RunSummary Trainer::Impl::Run() {
     summary.collect_seconds += collect_seconds;
     summary.update_seconds += update_seconds;
     summary.steps_this_run += static_cast<int64_t>(k);
-    summary.skipped_steps += learned.skipped_steps;
+    if (learned.nan_restored) ++summary.nan_restored_updates;
     summary.learner_gflops += learner_flops;  // divided at the end
     if (updates_csv.is_open()) {
       updates_csv << u.update << ',' << u.env_steps << ',' << u.episodes << ',' << u.policy_loss
                   << ',' << u.value_loss << ',' << u.entropy << ',' << u.clip_epsilon << ','
                   << u.learning_rate << ',' << u.approx_kl << ',' << u.clip_fraction << ','
-                  << u.explained_variance << ',' << u.grad_norm << ',' << u.skipped_steps << ','
+                  << u.explained_variance << ',' << u.grad_norm << ',' << int(u.nan_restored) << ','
                   << int(u.trunk_frozen) << ',' << u.mean_return << ',' << u.steps_per_s << ','
                   << u.collect_steps_per_s << ',' << u.learner_gflops << '\n';
       updates_csv.flush();

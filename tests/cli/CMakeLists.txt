@@ -1,8 +1,15 @@
-# The asl binary as a subprocess on bad input at every boundary.
+# The asl binary as a subprocess: bad input at every boundary (cli_test.cpp) and, with rl/,
+# a training run killed with SIGKILL and resumed (crash_safety_test.cpp).
 if(NOT TARGET asl)
   return()
 endif()
-asl_add_test(cli_test SOURCES cli_test.cpp LIBS asl::common nlohmann_json::nlohmann_json)
+set(ASL_CLI_TEST_SOURCES cli_test.cpp asl_process.h)
+set(ASL_CLI_TEST_LIBS asl::common nlohmann_json::nlohmann_json)
+if(ASL_BUILD_RL)
+  list(APPEND ASL_CLI_TEST_SOURCES crash_safety_test.cpp)
+  list(APPEND ASL_CLI_TEST_LIBS asl::rl)
+endif()
+asl_add_test(cli_test SOURCES ${ASL_CLI_TEST_SOURCES} LIBS ${ASL_CLI_TEST_LIBS})
 target_compile_definitions(cli_test PRIVATE ASL_BINARY="$<TARGET_FILE:asl>")
 if(ASL_BUILD_RL)
   target_compile_definitions(cli_test PRIVATE ASL_CLI_HAS_RL)

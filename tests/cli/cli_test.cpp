@@ -3,25 +3,16 @@
 // mesh, damaged checkpoints, a malformed CARMEN log. Each must exit non-zero (never by a
 // signal), print one error on stderr naming the file or flag and the fix, and leave no output
 // file behind.
-#include <algorithm>
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <random>
-#include <set>
 #include <string>
 #include <vector>
 
-#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "common/atomic_file.h"
+
+#include "asl_process.h"
 
 namespace {
 
@@ -33,83 +24,9 @@ const fs::path kSource = ASL_SOURCE_DIR;
 const fs::path kCorpus = kSource / "tests" / "fuzz_corpus";
 const fs::path kSimpleWorld = kSource / "assets" / "worlds" / "simple.json";
 
-struct Result {
-  bool exited = false;  ///< false: killed by a signal
-  int exit_code = -1;   ///< when exited
-  int signal = 0;       ///< when killed
-  std::string out;
-  std::string err;
-};
-
-/// A fresh folder, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    std::random_device device;
-    path_ = fs::temp_directory_path() /
-            ("asl-cli-test-" + std::to_string(getpid()) + "-" + std::to_string(device()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const fs::path& path() const { return path_; }
-  fs::path Write(const std::string& name, const std::string& bytes) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << bytes;
-    return p;
-  }
-  /// Names of the entries in the folder (not recursive).
-  std::set<std::string> Entries() const {
-    std::set<std::string> names;
-    for (const auto& entry : fs::directory_iterator(path_)) {
-      names.insert(entry.path().filename().string());
-    }
-    return names;
-  }
-
- private:
-  fs::path path_;
-};
-
-/// Runs `asl args...` in `cwd`, capturing stdout and stderr.
-Result RunAsl(const std::vector<std::string>& args, const fs::path& cwd) {
-  const fs::path out_path = cwd / ".stdout";
-  const fs::path err_path = cwd / ".stderr";
-  std::vector<std::string> words = {ASL_BINARY};
-  words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(127);
-    dup2(out, 1);
-    dup2(err, 2);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  Result result;
-  int status = 0;
-  if (pid < 0 || waitpid(pid, &status, 0) != pid) {
-    ADD_FAILURE() << "could not run " << ASL_BINARY << ": " << std::strerror(errno);
-    return result;
-  }
-  result.exited = WIFEXITED(status);
-  result.exit_code = result.exited ? WEXITSTATUS(status) : -1;
-  result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-  result.out = asl::ReadFile(out_path);
-  result.err = asl::ReadFile(err_path);
-  fs::remove(out_path);
-  fs::remove(err_path);
-  return result;
-}
+using asl::cli_test::Result;
+using asl::cli_test::RunAsl;
+using asl::cli_test::TempDir;
 
 /// Runs asl in a fresh folder holding `inputs`, and checks the failure contract: a normal
 /// exit with a non-zero code, stderr matching `message`, and no file created.

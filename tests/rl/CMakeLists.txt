@@ -27,6 +27,13 @@ asl_add_test(exploration_test
     exploration_run_test.cpp
   LIBS asl::rl)
 
+# Reliability: a NaN in a loss stops the update and restores the weights and Adam state; the
+# trainer's fork-join worker pool (also run under ThreadSanitizer, scripts/sanitize.sh tsan).
+asl_add_test(rl_reliability_test
+  SOURCES nan_recovery_test.cpp worker_pool_test.cpp
+  LIBS asl::rl)
+target_include_directories(rl_reliability_test PRIVATE ${PROJECT_SOURCE_DIR}/rl/src)
+
 # The D3QN baseline: dueling and double-DQN arithmetic, the replay buffer, a learning run on a
 # discrete task, checkpoints, resume, and the Policy acting greedily in Q.
 asl_add_test(d3qn_test

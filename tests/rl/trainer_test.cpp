@@ -87,7 +87,7 @@ TEST(TrainerTest, LearnsTheBrightTargetTask) {
   const double last = mean_of(returns.size() - 40, returns.size());
   EXPECT_LT(first, 5.0);
   EXPECT_GT(last, first + 7.0);
-  EXPECT_EQ(summary.skipped_steps, 0);
+  EXPECT_EQ(summary.nan_restored_updates, 0);
   for (const UpdateStats& u : updates) {
     EXPECT_TRUE(std::isfinite(u.policy_loss) && std::isfinite(u.value_loss));
   }

@@ -24,7 +24,8 @@
 /// Files in `run_dir` (when set): `checkpoint.ckpt` (atomic, every `checkpoint_every_updates`
 /// updates and at the end or on stop), `episodes.csv` and `updates.csv` (one row per episode /
 /// update, appended; on resume the rows after the checkpoint are dropped, so the curve has no
-/// duplicates).
+/// duplicates, and so are a partial last row and stale temporaries of an atomic write that a
+/// crash or SIGKILL left behind).
 ///
 /// Threading: construct and query from one thread; `Run()` blocks, or `Start()` runs it on an
 /// internal thread. `Pause()`, `Continue()`, `RequestStop()` and `progress()` are thread-safe.
@@ -59,8 +60,10 @@ struct UpdateStats {
   double approx_kl = 0.0;
   double clip_fraction = 0.0;
   double explained_variance = 0.0;
-  double grad_norm = 0.0;     ///< mean gradient norm before clipping
-  int skipped_steps = 0;      ///< gradient steps skipped for a non-finite loss or gradient
+  double grad_norm = 0.0;  ///< mean gradient norm before clipping
+  /// A loss or gradient was not finite: the update was stopped and the weights and Adam state
+  /// restored to those before it (the rollout is dropped, training goes on with the next one).
+  bool nan_restored = false;
   bool trunk_frozen = false;  ///< the conv trunk was frozen (transfer warm-up)
   double mean_return =
       0.0;  ///< mean return of the episodes finished during this rollout (NaN: none)
@@ -79,7 +82,7 @@ struct RunSummary {
   double env_steps_per_s = 0.0;      ///< end to end: steps / (collect + update)
   double collect_steps_per_s = 0.0;  ///< collection only: steps / collect
   double learner_gflops = 0.0;       ///< learner FLOPs / update seconds
-  int64_t skipped_steps = 0;         ///< non-finite gradient steps skipped
+  int64_t nan_restored_updates = 0;  ///< updates stopped and restored (UpdateStats::nan_restored)
 };
 
 /// Callbacks, called on the training thread. Either may be empty.
