@@ -478,6 +478,16 @@ TEST(D3qnTrainerTest, MakeTrainingRunPicksTheTrainerByAlgo) {
   const std::unique_ptr<TrainingRun> run = MakeTrainingRun(o, BarFactory());
   EXPECT_NE(dynamic_cast<D3qnTrainer*>(run.get()), nullptr);
   EXPECT_EQ(run->network_summary().layers.back().name, "advantage.2");
+  // rppo / ppo / conv go to the PPO trainer
+  TrainerOptions rppo;
+  rppo.num_envs = 2;
+  rppo.network.hidden_sizes = {16};
+  const std::unique_ptr<TrainingRun> ppo_run = MakeTrainingRun(rppo, [](int) {
+    return std::make_unique<BrightTargetEnv>(
+        BrightTargetOptions{.channels = 3, .height = 36, .width = 48});
+  });
+  EXPECT_EQ(dynamic_cast<D3qnTrainer*>(ppo_run.get()), nullptr);
+  EXPECT_EQ(ppo_run->network_summary().layers.back().name, "log_std");
 
   // the PPO trainer refuses d3qn; the D3QN trainer refuses continuous-only envs and a
   // Q head that does not match the env's actions
