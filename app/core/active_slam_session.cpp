@@ -46,6 +46,29 @@ ActiveSlamSession::ActiveSlamSession(const sim::WorldSpec& world, const sim::Rob
   options_.env.max_steps = std::numeric_limits<int>::max();
   options_.env.simulator.seed = options_.seed;
   options_.env.camera.seed = options_.seed;
+  if (policy_ == nullptr) {
+    // teleop: the env's continuous action [-1, 1] spans the whole teleop range, and the
+    // simulator's clamp is that range, so Step(command) inverts the mapping exactly
+    ThrowUnless(std::isfinite(options_.teleop_max_forward_mps) &&
+                    std::isfinite(options_.teleop_max_reverse_mps) &&
+                    options_.teleop_max_forward_mps >= 0.0 &&
+                    options_.teleop_max_reverse_mps >= 0.0 &&
+                    options_.teleop_max_forward_mps + options_.teleop_max_reverse_mps > 0.0,
+                "active SLAM options: teleop_max_forward_mps and teleop_max_reverse_mps must be "
+                "finite, >= 0 and not both 0");
+    ThrowUnless(
+        std::isfinite(options_.teleop_max_omega_radps) && options_.teleop_max_omega_radps >= 0.0,
+        "active SLAM options: teleop_max_omega_radps must be finite and >= 0");
+    sim::SimulatorOptions& simulator = options_.env.simulator;
+    simulator.v_min_mps = -options_.teleop_max_reverse_mps;
+    simulator.v_max_mps = options_.teleop_max_forward_mps;
+    simulator.omega_max_radps = options_.teleop_max_omega_radps;
+    options_.env.v_center_mps =
+        0.5 * (options_.teleop_max_forward_mps - options_.teleop_max_reverse_mps);
+    options_.env.v_half_range_mps =
+        0.5 * (options_.teleop_max_forward_mps + options_.teleop_max_reverse_mps);
+    options_.env.omega_scale_radps = options_.teleop_max_omega_radps;
+  }
   options_.lidar.seed = options_.seed + 1;
   options_.slam.seed = options_.seed + 2;
   env_ = std::make_unique<rl::ExplorationEnv>(world, robot, options_.env);
@@ -89,7 +112,8 @@ ActiveSlamStep ActiveSlamSession::Step() {
 }
 
 ActiveSlamStep ActiveSlamSession::Step(const sim::VelocityCommand& command) {
-  // the inverse of the env's action mapping, so the env applies exactly this command
+  // the inverse of the env's action mapping, so the env applies exactly this command (within
+  // the teleop limits, or the policy's action range when there is a policy)
   const rl::ExplorationEnvOptions& o = env_->options();
   rl::Action action;
   action.continuous = {
@@ -124,7 +148,7 @@ ActiveSlamStep ActiveSlamSession::Advance(const rl::Action& action) {
 
 void ActiveSlamSession::CheckStop() {
   const double now = env_->simulator().time_s();
-  if (now >= next_coverage_check_s_) {
+  if (policy_ != nullptr && now >= next_coverage_check_s_) {
     next_coverage_check_s_ += options_.coverage_check_period_s;
     coverage_history_.emplace_back(now, Score().coverage);
     // coverage now against coverage `patience` ago

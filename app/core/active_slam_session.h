@@ -32,12 +32,20 @@ struct ActiveSlamOptions {
   mapping::GMappingOptions slam = mapping::GMappingOptions::Turtlebot();
   double max_time_s = 300.0;  ///< stop after this much simulated time (s); 5 minutes
   /// Stop early when coverage grew by less than `min_coverage_gain` (a fraction) over the last
-  /// `coverage_patience_s` (s); checked every `coverage_check_period_s` (s).
+  /// `coverage_patience_s` (s); checked every `coverage_check_period_s` (s). Only while a
+  /// policy drives: in teleop the user decides (standing still is not a stalled exploration).
   double coverage_check_period_s = 5.0;
   double coverage_patience_s = 60.0;
   double min_coverage_gain = 0.005;
   bool stochastic = false;  ///< sample actions instead of the mean action
-  uint64_t seed = 1;        ///< spawn, obstacle phases, sensor noise, SLAM and action sampling
+  /// Teleop (a session without a policy): Step(command) drives the simulator directly, with its
+  /// command clamp widened from the policy's action range (v ∈ [0.1, 0.5] m/s) to
+  /// v ∈ [-teleop_max_reverse_mps, teleop_max_forward_mps], |ω| ≤ teleop_max_omega_radps, so
+  /// the robot can stand still and back up. The Kobuki tops out near 0.7 m/s and 3 rad/s.
+  double teleop_max_forward_mps = 0.5;
+  double teleop_max_reverse_mps = 0.3;       ///< a positive speed (m/s)
+  double teleop_max_omega_radps = M_PI / 2;  ///< rad/s
+  uint64_t seed = 1;  ///< spawn, obstacle phases, sensor noise, SLAM and action sampling
 };
 
 /// What one control step did.
@@ -65,7 +73,10 @@ class ActiveSlamSession {
 
   /// One control step driven by the policy. @pre has_policy().
   ActiveSlamStep Step();
-  /// One control step with a given command (teleop; clamped by the simulator).
+  /// One control step with a given command. Without a policy (teleop) any (v, ω) within the
+  /// teleop limits of the options is applied as given (v < 0 backs up, (0, 0) stands still);
+  /// with a policy the command is clamped to the policy's action range. The SLAM, steps() and
+  /// the CSVs see the command applied.
   ActiveSlamStep Step(const sim::VelocityCommand& command);
 
   /// True once max_time_s passed or coverage stopped growing; see stop_reason().

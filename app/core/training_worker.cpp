@@ -2,10 +2,40 @@
 
 #include <exception>
 #include <filesystem>
+#include <functional>
 
 #include "sim/robot_model.h"
 
 namespace asl::app {
+namespace {
+
+// Forwards to the env the trainer asked for and reports each step to `record` (on the env's
+// own thread; the trainer never shares an env between threads).
+class RecordingEnv final : public rl::Env {
+ public:
+  RecordingEnv(std::unique_ptr<rl::Env> env, std::function<void(const TrainingStep&)> record)
+      : env_(std::move(env)), record_(std::move(record)) {}
+
+  rl::ObservationSpec observation_spec() const override { return env_->observation_spec(); }
+  int num_discrete_actions() const override { return env_->num_discrete_actions(); }
+  void Reset(uint64_t seed, rl::Observation& obs) override { env_->Reset(seed, obs); }
+  rl::StepResult Step(const rl::Action& action, rl::Observation& obs) override {
+    const rl::StepResult result = env_->Step(action, obs);
+    record_({.step = ++steps_,
+             .reward = result.reward,
+             .v_mps = result.info.v_mps,
+             .omega_radps = result.info.omega_radps,
+             .episode_end = result.terminated || result.truncated});
+    return result;
+  }
+
+ private:
+  std::unique_ptr<rl::Env> env_;
+  std::function<void(const TrainingStep&)> record_;
+  int64_t steps_ = 0;
+};
+
+}  // namespace
 
 TrainingWorker::TrainingWorker(sim::WorldSpec world, rl::ExplorationRun run)
     : world_(std::move(world)), run_(std::move(run)) {
@@ -32,6 +62,13 @@ void TrainingWorker::SetPaused(bool paused) {
   }
 }
 
+std::vector<TrainingStep> TrainingWorker::TakeLiveSteps() {
+  std::vector<TrainingStep> steps;
+  std::lock_guard<std::mutex> lock(live_mutex_);
+  steps.swap(live_steps_);
+  return steps;
+}
+
 void TrainingWorker::Run() {
   try {
     const std::filesystem::path run_dir = run_.trainer.run_dir;
@@ -44,7 +81,21 @@ void TrainingWorker::Run() {
     rl::TrainerCallbacks callbacks;
     callbacks.on_episode = [this](const rl::EpisodeStats& stats) { emit Episode(stats); };
     callbacks.on_update = [this](const rl::UpdateStats& stats) { emit Update(stats); };
-    rl::Trainer trainer(run_.trainer, rl::MakeExplorationEnvFactory(world_, robot, env), callbacks);
+    // env 0 also reports its steps: the live trace between updates
+    rl::EnvFactory make_env = [this, factory = rl::MakeExplorationEnvFactory(world_, robot, env)](
+                                  int env_index) -> std::unique_ptr<rl::Env> {
+      std::unique_ptr<rl::Env> made = factory(env_index);
+      if (env_index != 0) return made;
+      return std::make_unique<RecordingEnv>(std::move(made), [this](const TrainingStep& step) {
+        std::lock_guard<std::mutex> lock(live_mutex_);
+        if (live_steps_.size() >= kMaxLiveSteps) {
+          live_steps_.erase(live_steps_.begin(), live_steps_.begin() + kMaxLiveSteps / 2);
+        }
+        live_steps_.push_back(step);
+      });
+    };
+    rl::Trainer trainer(run_.trainer, make_env, callbacks);
+    emit Started(trainer.transfer_report().copied, trainer.transfer_report().skipped);
     {
       std::lock_guard<std::mutex> lock(mutex_);
       trainer_ = &trainer;

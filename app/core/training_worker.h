@@ -4,6 +4,7 @@
 #include <QString>
 #include <memory>
 #include <mutex>
+#include <vector>
 
 #include "rl/exploration_run.h"
 #include "rl/trainer.h"
@@ -16,6 +17,15 @@
 /// from any thread ends the run within one update; the trainer writes its checkpoint on stop.
 
 namespace asl::app {
+
+/// One control step of env 0 while training: the live trace the GUI plots between updates.
+struct TrainingStep {
+  int64_t step = 0;          ///< env 0's step count over the run, from 1
+  double reward = 0.0;       ///< the step's reward
+  double v_mps = 0.0;        ///< applied forward velocity (m/s)
+  double omega_radps = 0.0;  ///< applied yaw rate (rad/s)
+  bool episode_end = false;  ///< the episode ended with this step (collision or MAX_T)
+};
 
 /// Trains one exploration run. Create on the GUI thread, call Run() on a worker thread.
 class TrainingWorker : public QObject {
@@ -32,8 +42,15 @@ class TrainingWorker : public QObject {
   void RequestStop();
   void SetPaused(bool paused);  ///< any thread
   const rl::ExplorationRun& run() const { return run_; }
+  /// The steps env 0 took since the previous call, oldest first (at most kMaxLiveSteps: older
+  /// ones are dropped when nobody collects them). Any thread; the GUI calls it from its timer.
+  std::vector<TrainingStep> TakeLiveSteps();
+  static constexpr size_t kMaxLiveSteps = 4096;
 
  signals:
+  /// The trainer is built and about to train. From a transfer source (fine-tuning) it copied
+  /// `transfer_copied` tensors and left `transfer_skipped` as initialised; 0 and 0 otherwise.
+  void Started(int transfer_copied, int transfer_skipped);
   void Episode(asl::rl::EpisodeStats stats);
   void Update(asl::rl::UpdateStats stats);
   /// The run ended; `checkpoint` is the file written (empty on error), `error` empty on success.
@@ -46,6 +63,8 @@ class TrainingWorker : public QObject {
   rl::Trainer* trainer_ = nullptr;  ///< guarded by mutex_; set while Run() trains
   bool stop_ = false;               ///< guarded by mutex_
   bool paused_ = false;             ///< guarded by mutex_
+  std::mutex live_mutex_;
+  std::vector<TrainingStep> live_steps_;  ///< guarded by live_mutex_
 };
 
 }  // namespace asl::app

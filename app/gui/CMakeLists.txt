@@ -47,6 +47,8 @@ if(TARGET asl::app_core)
     plots/plot_widget.h
     train_controller.cpp
     train_controller.h
+    train_dialogs.cpp
+    train_dialogs.h
     view3d_panel.cpp
     view3d_panel.h
   )

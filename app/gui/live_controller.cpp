@@ -5,12 +5,17 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QKeyEvent>
+#include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
+#include <QProgressBar>
 #include <QStatusBar>
 #include <QThread>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 
@@ -60,6 +65,23 @@ LiveController::LiveController(MainWindow* window, const LiveOptions& options, L
   window_->installEventFilter(this);
   // the arrow keys reach whichever widget has focus: watch them application-wide
   qApp->installEventFilter(this);
+  policy_label_ = new QLabel(QStringLiteral("policy: none"));
+  policy_label_->setObjectName("policy_label");
+  window_->statusBar()->addPermanentWidget(policy_label_);
+  progress_ = new QProgressBar;
+  progress_->setObjectName("session_progress");
+  progress_->setMaximumWidth(260);
+  progress_->setRange(0, 1000);
+  progress_->setVisible(false);
+  window_->statusBar()->addPermanentWidget(progress_);
+  // the shipped policy, so that Run Active SLAM works at once
+  if (const QString shipped = DefaultCheckpoint(); !shipped.isEmpty()) {
+    // no dialog at start-up: a broken shipped file is reported in the status bar
+    const QString error = LoadPolicy(shipped);
+    if (!error.isEmpty()) {
+      window_->statusBar()->showMessage(QStringLiteral("Shipped policy not loaded: %1").arg(error));
+    }
+  }
   UpdateActions();
 }
 
@@ -115,9 +137,11 @@ void LiveController::CreateActions() {
   run_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   run_action_->setStatusTip(QStringLiteral("The policy drives the robot, the SLAM maps"));
   connect(run_action_, &QAction::triggered, this, [this] {
-    QString checkpoint = DefaultCheckpoint();
-    if (checkpoint.isEmpty()) checkpoint = prompts_.ask_checkpoint(window_);
-    if (!checkpoint.isEmpty()) StartSession(checkpoint);
+    if (policy_path_.isEmpty()) {
+      const QString chosen = prompts_.ask_checkpoint(window_);
+      if (chosen.isEmpty() || !SetPolicy(chosen)) return;
+    }
+    StartSession(policy_path_);
   });
   teleop_action_ = menu->addAction(QStringLiteral("&Teleop"));
   teleop_action_->setObjectName("action_teleop");
@@ -161,6 +185,15 @@ void LiveController::CreateActions() {
       prompts_.show_error(window_, QStringLiteral("Export plots"), QString::fromUtf8(error.what()));
     }
   });
+  load_checkpoint_action_ = new QAction(QStringLiteral("&Load checkpoint…"), this);
+  load_checkpoint_action_->setObjectName("action_load_checkpoint");
+  load_checkpoint_action_->setStatusTip(
+      QStringLiteral("Choose the policy that Run Active SLAM drives with"));
+  connect(load_checkpoint_action_, &QAction::triggered, this, [this] {
+    const QString chosen = prompts_.ask_checkpoint(window_);
+    if (!chosen.isEmpty()) SetPolicy(chosen);
+  });
+  window_->AddFileAction(load_checkpoint_action_);
   connect(this, &LiveController::ExportFinished, this,
           [this](const QString& folder, const QString& error) {
             if (!error.isEmpty()) {
@@ -178,6 +211,34 @@ QString LiveController::DefaultCheckpoint() const {
   for (const auto& entry : std::filesystem::directory_iterator(policies, error)) {
     if (entry.path().extension() == ".ckpt") return QString::fromStdString(entry.path().string());
   }
+  return {};
+}
+
+bool LiveController::SetPolicy(const QString& checkpoint) {
+  const QString error = LoadPolicy(checkpoint);
+  if (!error.isEmpty()) {
+    prompts_.show_error(window_, QStringLiteral("Load checkpoint"), error);
+    return false;
+  }
+  window_->statusBar()->showMessage(
+      QStringLiteral("Run Active SLAM drives with %1").arg(checkpoint), 8000);
+  return true;
+}
+
+QString LiveController::LoadPolicy(const QString& checkpoint) {
+  try {
+    // loaded once to check it (each session loads its own: a Policy is one thread's)
+    const std::filesystem::path path = checkpoint.toStdString();
+    const std::unique_ptr<rl::Policy> policy = rl::Policy::Load(path);
+    rl::EnvOptionsForPolicy(*policy, path);
+  } catch (const std::exception& error) {
+    QString message = QString::fromUtf8(error.what());
+    if (!message.contains(checkpoint)) message = checkpoint + ": " + message;
+    return message;
+  }
+  policy_path_ = checkpoint;
+  policy_label_->setText(QStringLiteral("policy: %1").arg(QFileInfo(checkpoint).fileName()));
+  policy_label_->setToolTip(checkpoint);
   return {};
 }
 
@@ -239,6 +300,12 @@ bool LiveController::StartSession(const QString& checkpoint) {
   fps_clock_.start();
   fps_frames_ = 0;
   frame_timer_.start();
+  session_clock_.start();
+  session_max_time_s_ = options_.session.max_time_s;
+  progress_->setValue(0);
+  session_label_ = checkpoint.isEmpty() ? QStringLiteral("teleop") : QStringLiteral("active SLAM");
+  progress_->setFormat(QStringLiteral("%1 %p%").arg(session_label_));
+  progress_->setVisible(true);
   pause_action_->setChecked(false);
   UpdateActions();
   return true;
@@ -257,6 +324,7 @@ void LiveController::StopSession() {
   disconnect(worker_.get(), nullptr, this, nullptr);
   worker_.reset();
   window_->ClearRunStatus();
+  progress_->setVisible(false);
   UpdateActions();
 }
 
@@ -317,6 +385,26 @@ void LiveController::DrawLatest() {
   }
   window_->SetRunStatus(
       {.sim_time_s = latest_->time_s, .steps_per_s = latest_->steps_per_s, .fps = fps_});
+  UpdateProgress();
+}
+
+void LiveController::UpdateProgress() {
+  if (latest_ == nullptr || session_max_time_s_ <= 0.0) return;
+  const double fraction = std::clamp(latest_->time_s / session_max_time_s_, 0.0, 1.0);
+  progress_->setValue(static_cast<int>(std::lround(1000.0 * fraction)));
+  if (latest_->done) {
+    progress_->setFormat(QStringLiteral("%1 done").arg(session_label_));
+    return;
+  }
+  // wall-clock ETA from the rate so far (in real time: about the simulated time left)
+  const double elapsed_s = session_clock_.elapsed() / 1000.0;
+  const int s =
+      static_cast<int>(std::lround(fraction > 0.0 ? elapsed_s * (1.0 - fraction) / fraction : 0.0));
+  progress_->setFormat(QStringLiteral("%1 %p%, ETA %2:%3:%4")
+                           .arg(session_label_)
+                           .arg(s / 3600)
+                           .arg((s / 60) % 60, 2, 10, QLatin1Char('0'))
+                           .arg(s % 60, 2, 10, QLatin1Char('0')));
 }
 
 void LiveController::UpdateActions() {

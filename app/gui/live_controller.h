@@ -10,6 +10,8 @@
 #include "app/core/active_slam_worker.h"
 
 class QAction;
+class QLabel;
+class QProgressBar;
 class QThread;
 class QWidget;
 
@@ -30,7 +32,7 @@ class View3dPanel;
 /// The questions the live actions ask; the defaults are file dialogs and message boxes,
 /// tests replace them.
 struct LivePrompts {
-  /// A policy checkpoint to run; empty when cancelled.
+  /// A policy checkpoint to run or load; empty when cancelled.
   std::function<QString(QWidget*)> ask_checkpoint;
   /// A folder to export into; empty when cancelled.
   std::function<QString(QWidget*)> ask_export_folder;
@@ -60,6 +62,12 @@ class LiveController : public QObject {
   /// keys (teleop) when `checkpoint` is empty. Stops a running session first. Errors (bad
   /// checkpoint, world without a spawn) are shown and return false.
   bool StartSession(const QString& checkpoint);
+  /// Makes `checkpoint` the policy Run Active SLAM drives with (File ▸ Load checkpoint…; on
+  /// start the shipped assets/policies/*.ckpt). It is loaded once to check it: when that fails
+  /// the error (naming the file) is shown, the previous policy stays, and it returns false.
+  bool SetPolicy(const QString& checkpoint);
+  /// The policy Run Active SLAM uses (empty: it asks for one).
+  const QString& policy_path() const { return policy_path_; }
   /// Stops the running session and joins its thread (a no-op when none runs).
   void StopSession();
   bool running() const { return thread_ != nullptr; }
@@ -101,6 +109,9 @@ class LiveController : public QObject {
   void UpdateActions();
   void UpdateTeleopFromKeys();
   QString DefaultCheckpoint() const;
+  void UpdateProgress();
+  /// Checks and adopts `checkpoint`; the error message (naming the file), empty on success.
+  QString LoadPolicy(const QString& checkpoint);
 
   MainWindow* window_;
   LiveOptions options_;
@@ -127,6 +138,13 @@ class LiveController : public QObject {
   int fps_frames_ = 0;
   double fps_ = 0.0;
   bool key_up_ = false, key_down_ = false, key_left_ = false, key_right_ = false;
+  QString policy_path_;
+  QAction* load_checkpoint_action_ = nullptr;
+  QLabel* policy_label_ = nullptr;
+  QProgressBar* progress_ = nullptr;  ///< the session's simulated time against its limit
+  QElapsedTimer session_clock_;
+  double session_max_time_s_ = 0.0;
+  QString session_label_;
 };
 
 }  // namespace asl::app

@@ -100,16 +100,34 @@ int main(int argc, char** argv) {
     bool finished = false;
     QObject::connect(train, &asl::app::TrainController::TrainingFinished, [&] { finished = true; });
     if (!train->StartTraining(folder.filePath("run"))) return 1;
+    // real repaints (paintEvent), counted from the first update on: before it the network is
+    // being built and no plot has anything to show
+    const asl::app::PlotWidget* plots[] = {train->return_plot(), train->reward_plot(),
+                                           train->loss_plot(), train->live_plot()};
     clock.start();
     probe.start();
-    while (!finished) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 100);
+    qint64 first_data_ms = -1;
+    int paints_at_first_data[4] = {0, 0, 0, 0};
+    while (!finished) {
+      QApplication::processEvents(QEventLoop::WaitForMoreEvents, 100);
+      if (first_data_ms < 0 && !train->live_plot()->series().at(0).points.empty()) {
+        first_data_ms = clock.elapsed();
+        for (int i = 0; i < 4; ++i) paints_at_first_data[i] = plots[i]->paint_count();
+      }
+    }
     const double seconds = clock.elapsed() / 1000.0;
-    const int refreshes = train->loss_plot()->refresh_count();
+    const double data_seconds = first_data_ms < 0 ? 0.0 : seconds - first_data_ms / 1000.0;
+    const auto rate = [&](int i) {
+      return data_seconds > 0 ? (plots[i]->paint_count() - paints_at_first_data[i]) / data_seconds
+                              : 0.0;
+    };
     std::printf(
-        "{\"train_seconds\": %.2f, \"longest_stall_ms\": %lld, \"loss_plot_refreshes\": %d, "
-        "\"return_plot_refreshes\": %d, \"updates\": %zu, \"episodes\": %zu}\n",
-        seconds, static_cast<long long>(longest_stall_ms), refreshes,
-        train->return_plot()->refresh_count(), train->loss_plot()->series().at(0).points.size(),
+        "{\"train_seconds\": %.2f, \"seconds_with_data\": %.2f, \"longest_stall_ms\": %lld, "
+        "\"return_plot_paints_per_s\": %.1f, \"reward_plot_paints_per_s\": %.1f, "
+        "\"loss_plot_paints_per_s\": %.1f, \"live_plot_paints_per_s\": %.1f, "
+        "\"updates\": %zu, \"episodes\": %zu}\n",
+        seconds, data_seconds, static_cast<long long>(longest_stall_ms), rate(0), rate(1), rate(2),
+        rate(3), train->loss_plot()->series().at(0).points.size(),
         train->return_plot()->series().at(0).points.size());
     return 0;
   }
@@ -154,8 +172,9 @@ int main(int argc, char** argv) {
 
   asl::app::MainWindow window;
 #ifdef ASL_GUI_LIVE
-  new asl::app::LiveController(&window);  // children of the window
-  new asl::app::TrainController(&window);
+  auto* live = new asl::app::LiveController(&window);  // children of the window
+  auto* train = new asl::app::TrainController(&window);
+  asl::app::ConnectTrainingToLive(train, live);
 #endif
   window.show();
   const QStringList files = parser.positionalArguments();

@@ -309,6 +309,10 @@ QDockWidget* MainWindow::AddPanel(const QString& id, const QString& title, QWidg
   return dock;
 }
 
+void MainWindow::AddFileAction(QAction* action) {
+  file_menu_->insertAction(file_extras_separator_, action);
+}
+
 QMenu* MainWindow::ActionsMenu() {
   if (actions_menu_ == nullptr) {
     actions_menu_ = new QMenu(QStringLiteral("&Run"), this);
@@ -328,7 +332,7 @@ void MainWindow::CreateMenus() {
   file_menu_->addSeparator();
   file_menu_->addAction(save_action_);
   file_menu_->addAction(save_as_action_);
-  file_menu_->addSeparator();
+  file_extras_separator_ = file_menu_->addSeparator();
   file_menu_->addAction(quit_action_);
   RebuildRecentMenu();
 

@@ -80,6 +80,11 @@ class MainWindow : public QMainWindow {
   const std::vector<QDockWidget*>& panels() const { return panels_; }
   /// The menu for run actions (train, fine-tune, Active SLAM); created on first use.
   QMenu* ActionsMenu();
+  /// Adds `action` to the File menu, above Quit (checkpoints, overlays).
+  void AddFileAction(QAction* action);
+  /// The window's settings (layout, recent files; the controllers keep their dialogs' last
+  /// values and the finished runs here). GUI thread only.
+  QSettings& settings() const { return *settings_; }
 
   /// Shows a run's figures in the status bar (hidden until the first report).
   void SetRunStatus(const RunStatus& status);
@@ -115,6 +120,7 @@ class MainWindow : public QMainWindow {
   QUndoView* history_ = nullptr;
   std::vector<QDockWidget*> panels_;
   QMenu* file_menu_ = nullptr;
+  QAction* file_extras_separator_ = nullptr;  ///< AddFileAction inserts above this
   QMenu* recent_menu_ = nullptr;
   QMenu* view_menu_ = nullptr;
   QMenu* panels_menu_ = nullptr;

@@ -19,6 +19,9 @@ asl_add_qt_test(main_window_test)
 if(TARGET asl::app_core)
   asl_add_qt_test(live_session_test)
   asl_add_qt_test(train_test)
+  # five tiny training runs (seconds each; a loaded machine needs more than the default)
+  asl_add_qt_test(train_actions_test)
+  set_tests_properties(train_actions_test PROPERTIES TIMEOUT 300)
 endif()
 
 # app/core (no Qt): the Active SLAM session and map scoring, as GoogleTest.

@@ -85,5 +85,43 @@ TEST(ActiveSlamSessionTest, StopsAtTheTimeLimit) {
   EXPECT_EQ(session.stop_reason(), "time limit reached");
 }
 
+// Teleop reaches the simulator directly: v < 0 backs the robot up along its heading, (0, 0)
+// stands still, and the SLAM's record holds the command as applied.
+TEST(ActiveSlamSessionTest, TeleopCanStandStillAndReverse) {
+  sim::WorldSpec world = sim::LoadWorld(kSimpleWorld);
+  world.robot_start.pose = sim::Pose2{0.0, 0.0, 0.0};
+  const sim::RobotModel robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
+  ActiveSlamOptions options;
+  ActiveSlamSession session(world, robot, nullptr, options);
+  const sim::Pose2 start = session.env().simulator().robot_pose();
+
+  // no key: 1 s standing still
+  for (int i = 0; i < 5; ++i) {
+    const ActiveSlamStep step = session.Step(sim::VelocityCommand{0.0, 0.0});
+    EXPECT_EQ(step.command.v_mps, 0.0);
+    EXPECT_EQ(step.command.omega_radps, 0.0);
+  }
+  const sim::Pose2 still = session.env().simulator().robot_pose();
+  EXPECT_LT(std::hypot(still.x - start.x, still.y - start.y), 1e-3);
+  EXPECT_LT(std::abs(std::remainder(still.theta - start.theta, 2 * M_PI)), 1e-3);
+
+  // Down: 2 s at -0.2 m/s backs up by 0.4 m, minus the 1 m/s² ramp (2 cm)
+  for (int i = 0; i < 10; ++i) {
+    const ActiveSlamStep step = session.Step(sim::VelocityCommand{-0.2, 0.0});
+    EXPECT_NEAR(step.command.v_mps, -0.2, 1e-6);
+    ASSERT_FALSE(step.collision);
+  }
+  const sim::Pose2 back = session.env().simulator().robot_pose();
+  const double along_heading_m =
+      (back.x - still.x) * std::cos(still.theta) + (back.y - still.y) * std::sin(still.theta);
+  EXPECT_NEAR(along_heading_m, -0.38, 0.03);
+  EXPECT_NEAR(session.steps().back().command.v_mps, -0.2, 1e-6);
+
+  // beyond the teleop limits the command is clamped to them
+  const ActiveSlamStep fast = session.Step(sim::VelocityCommand{-5.0, 9.0});
+  EXPECT_NEAR(fast.command.v_mps, -options.teleop_max_reverse_mps, 1e-6);
+  EXPECT_NEAR(fast.command.omega_radps, options.teleop_max_omega_radps, 1e-6);
+}
+
 }  // namespace
 }  // namespace asl::app

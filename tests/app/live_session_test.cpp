@@ -185,25 +185,39 @@ void LiveSessionTest::teleopFeedsPanelsAndExportedMapLoadsBack() {
 }
 
 void LiveSessionTest::arrowKeysDriveTheRobot() {
+  // frames queued before a key event still carry the old command: wait for the plots to show
+  // the new one instead of for some simulated time
+  const double speed = LiveOptions{}.teleop_speed_mps, turn = LiveOptions{}.teleop_turn_radps;
   QVERIFY(live_->StartSession(QString()));
   window_->view()->setFocus();
-  QTest::keyPress(window_->view(), Qt::Key_Up);
-  QVERIFY(WaitForSimTime(2.0));
-  QTest::qWait(100);
   const std::vector<QPointF>& v = live_->linear_velocity_plot()->series().at(0).points;
-  QVERIFY(!v.empty());
-  QVERIFY(std::abs(v.back().y() - LiveOptions{}.teleop_speed_mps) < 1e-6);
+  const std::vector<QPointF>& w = live_->angular_velocity_plot()->series().at(0).points;
+  const auto last_is = [](const std::vector<QPointF>& points, double value) {
+    return !points.empty() && std::abs(points.back().y() - value) < 1e-6;
+  };
+  QTest::keyPress(window_->view(), Qt::Key_Up);
+  QTRY_VERIFY_WITH_TIMEOUT(last_is(v, speed) && last_is(w, 0.0), 60000);
   QTest::keyRelease(window_->view(), Qt::Key_Up);
   QTest::keyPress(window_->view(), Qt::Key_Left);
-  const double t = live_->latest_frame()->time_s;
-  QVERIFY(WaitForSimTime(t + 1.0));
-  QTest::qWait(100);
-  const std::vector<QPointF>& w = live_->angular_velocity_plot()->series().at(0).points;
-  QVERIFY(std::abs(w.back().y() - LiveOptions{}.teleop_turn_radps) < 1e-6);
-  // no key for ↑: v = 0 requested, which the env's action range clips to its minimum speed
-  const rl::ExplorationEnvOptions env;
-  QVERIFY(std::abs(v.back().y() - std::max(0.0, env.v_center_mps - env.v_half_range_mps)) < 1e-6);
+  // no key for ↑: the robot turns in place (v = 0 applied, not the policy range's 0.1 m/s)
+  QTRY_VERIFY_WITH_TIMEOUT(last_is(w, turn) && last_is(v, 0.0), 60000);
   QTest::keyRelease(window_->view(), Qt::Key_Left);
+
+  // no key at all: (0, 0), and after the 1 m/s² / 3 rad/s² ramps the robot stands still
+  QTRY_VERIFY_WITH_TIMEOUT(last_is(w, 0.0) && last_is(v, 0.0), 60000);
+  QVERIFY(WaitForSimTime(live_->latest_frame()->time_s + 1.0));
+  const sim::Pose2 still = live_->latest_frame()->X_WR;
+  QVERIFY(WaitForSimTime(live_->latest_frame()->time_s + 1.0));
+  const sim::Pose2 later = live_->latest_frame()->X_WR;
+  QVERIFY2(std::hypot(later.x - still.x, later.y - still.y) < 1e-3,
+           qPrintable(QString::number(std::hypot(later.x - still.x, later.y - still.y))));
+  QVERIFY(std::abs(std::remainder(later.theta - still.theta, 2 * M_PI)) < 1e-3);
+
+  // ↓: the worker applies v = -speed (the robot backs up; how far it gets depends on what is
+  // behind it after this free drive: app_core_test checks the motion from a known pose)
+  QTest::keyPress(window_->view(), Qt::Key_Down);
+  QTRY_VERIFY_WITH_TIMEOUT(last_is(v, -speed), 60000);
+  QTest::keyRelease(window_->view(), Qt::Key_Down);
   // the editor did not receive the arrow keys (nothing was nudged or edited)
   QVERIFY(!window_->isWindowModified());
 }

@@ -37,7 +37,33 @@ int PlotWidget::AddSeries(const QString& name, const QColor& color) {
 }
 
 void PlotWidget::Append(int index, double x, double y) {
-  series_.at(static_cast<size_t>(index)).points.emplace_back(x, y);
+  std::vector<QPointF>& points = series_.at(static_cast<size_t>(index)).points;
+  points.emplace_back(x, y);
+  // drop the oldest in chunks (an eighth of the window) so that appending stays O(1) amortised
+  if (max_points_ > 0 && points.size() > max_points_ + max_points_ / 8) {
+    points.erase(points.begin(), points.end() - static_cast<std::ptrdiff_t>(max_points_));
+  }
+  dirty_ = true;
+}
+
+void PlotWidget::SetPoints(int index, std::vector<QPointF> points) {
+  series_.at(static_cast<size_t>(index)).points = std::move(points);
+  dirty_ = true;
+}
+
+void PlotWidget::SetSeriesName(int index, const QString& name) {
+  series_.at(static_cast<size_t>(index)).name = name;
+  dirty_ = true;
+}
+
+void PlotWidget::SetMaxPoints(size_t max_points) {
+  max_points_ = max_points;
+  if (max_points_ == 0) return;
+  for (PlotSeries& s : series_) {
+    if (s.points.size() > max_points_) {
+      s.points.erase(s.points.begin(), s.points.end() - static_cast<std::ptrdiff_t>(max_points_));
+    }
+  }
   dirty_ = true;
 }
 
@@ -55,6 +81,7 @@ bool PlotWidget::Refresh() {
 }
 
 void PlotWidget::paintEvent(QPaintEvent*) {
+  ++paint_count_;
   QPainter painter(this);
   painter.fillRect(rect(), palette().base());
   painter.setRenderHint(QPainter::Antialiasing);

@@ -32,15 +32,25 @@ class PlotWidget : public QWidget {
 
   /// Adds a series and returns its index.
   int AddSeries(const QString& name, const QColor& color);
-  /// Appends a point to series `index`.
+  /// Appends a point to series `index` (the oldest are dropped beyond max_points()).
   void Append(int index, double x, double y);
+  /// Replaces the points of series `index` in bulk (x non-decreasing).
+  void SetPoints(int index, std::vector<QPointF> points);
+  /// Renames series `index` (legend and CSV column).
+  void SetSeriesName(int index, const QString& name);
+  /// Keeps only the newest `max_points` points of each series (a scrolling window, e.g. the
+  /// last 600 steps of a live trace); 0 keeps everything (the default).
+  void SetMaxPoints(size_t max_points);
+  size_t max_points() const { return max_points_; }
   /// Removes every point (the series stay).
   void ClearPoints();
   const std::vector<PlotSeries>& series() const { return series_; }
   /// Repaints if points were appended since the last repaint. Returns true when it did.
   bool Refresh();
-  /// How many times the plot was repainted by Refresh() (the benchmark's update rate).
+  /// How many times Refresh() requested a repaint because points had changed.
   int refresh_count() const { return refresh_count_; }
+  /// How many times the widget actually painted itself (paintEvent; the benchmark's rate).
+  int paint_count() const { return paint_count_; }
 
   /// Writes the plot as a PNG image. @throws InputError when the file cannot be written.
   void ExportPng(const QString& path) const;
@@ -59,8 +69,10 @@ class PlotWidget : public QWidget {
   QString x_label_;
   QString y_label_;
   std::vector<PlotSeries> series_;
+  size_t max_points_ = 0;
   bool dirty_ = false;
   int refresh_count_ = 0;
+  int paint_count_ = 0;
 };
 
 }  // namespace asl::app
