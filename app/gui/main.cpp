@@ -121,13 +121,30 @@ int main(int argc, char** argv) {
       return data_seconds > 0 ? (plots[i]->paint_count() - paints_at_first_data[i]) / data_seconds
                               : 0.0;
     };
+    // env 0's steps arrive in bursts (collection) between the learner's updates: the live
+    // plot can repaint at most once per 33 ms tick that brought steps, so the data's own rate
+    // bounds the repaint rate
+    const std::vector<QPointF>& live_points = train->live_plot()->series().at(0).points;
+    const double env0_steps = live_points.empty() ? 0.0 : live_points.back().x();
+    double paint_seconds = 0.0;
+    int paints = 0;
+    for (const asl::app::PlotWidget* plot : plots) {
+      paint_seconds += plot->paint_seconds();
+      paints += plot->paint_count();
+    }
     std::printf(
-        "{\"train_seconds\": %.2f, \"seconds_with_data\": %.2f, \"longest_stall_ms\": %lld, "
+        "{\"live_data_ticks\": %d, \"live_plot_paints\": %d, \"mean_paint_ms\": %.3f, "
+        "\"gui_thread_painting_fraction\": %.4f,\n",
+        train->live_data_ticks(), train->live_plot()->paint_count(),
+        paints > 0 ? 1000.0 * paint_seconds / paints : 0.0, paint_seconds / seconds);
+    std::printf(
+        " \"train_seconds\": %.2f, \"seconds_with_data\": %.2f, \"longest_stall_ms\": %lld, "
         "\"return_plot_paints_per_s\": %.1f, \"reward_plot_paints_per_s\": %.1f, "
         "\"loss_plot_paints_per_s\": %.1f, \"live_plot_paints_per_s\": %.1f, "
-        "\"updates\": %zu, \"episodes\": %zu}\n",
+        "\"env0_steps_per_s\": %.1f, \"updates\": %zu, \"episodes\": %zu}\n",
         seconds, data_seconds, static_cast<long long>(longest_stall_ms), rate(0), rate(1), rate(2),
-        rate(3), train->loss_plot()->series().at(0).points.size(),
+        rate(3), data_seconds > 0 ? env0_steps / data_seconds : 0.0,
+        train->loss_plot()->series().at(0).points.size(),
         train->return_plot()->series().at(0).points.size());
     return 0;
   }

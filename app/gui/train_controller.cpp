@@ -540,7 +540,9 @@ void TrainController::StopTraining() {
 void TrainController::OnTimer() {
   // env 0's steps since the last tick: the live trace, new data between updates
   if (worker_ != nullptr) {
-    for (const TrainingStep& step : worker_->TakeLiveSteps()) {
+    const std::vector<TrainingStep> steps = worker_->TakeLiveSteps();
+    live_data_ticks_ += steps.empty() ? 0 : 1;
+    for (const TrainingStep& step : steps) {
       live_plot_->Append(0, static_cast<double>(step.step), step.reward);
       live_plot_->Append(1, static_cast<double>(step.step), step.v_mps);
     }

@@ -135,6 +135,8 @@ class TrainController : public QObject {
   PlotWidget* live_plot() const { return live_plot_; }
   /// The checkpoint of the last finished run (empty before).
   const QString& last_checkpoint() const { return last_checkpoint_; }
+  /// Redraw-timer ticks that brought new env-0 steps (each repaints the live plot once).
+  int live_data_ticks() const { return live_data_ticks_; }
   /// The run being trained, or the last one (options as given to the worker).
   const std::optional<rl::ExplorationRun>& last_run() const { return last_run_; }
 
@@ -177,6 +179,7 @@ class TrainController : public QObject {
   double return_sum_ = 0.0;  ///< over the last moving_average_episodes returns
   std::vector<double> rewards_;
   double reward_sum_ = 0.0;  ///< over the last moving_average_episodes average rewards
+  int live_data_ticks_ = 0;
   int64_t total_steps_ = 0;  ///< of the run in progress (the progress bar's 100 %)
   QString run_world_;        ///< the world file of the run in progress
   QString last_checkpoint_;

@@ -1,5 +1,6 @@
 #include "app/gui/plots/plot_widget.h"
 
+#include <QElapsedTimer>
 #include <QPainter>
 #include <QPainterPath>
 #include <algorithm>
@@ -82,6 +83,13 @@ bool PlotWidget::Refresh() {
 
 void PlotWidget::paintEvent(QPaintEvent*) {
   ++paint_count_;
+  QElapsedTimer clock;
+  clock.start();
+  Paint();
+  paint_seconds_ += clock.nsecsElapsed() * 1e-9;
+}
+
+void PlotWidget::Paint() {
   QPainter painter(this);
   painter.fillRect(rect(), palette().base());
   painter.setRenderHint(QPainter::Antialiasing);

@@ -51,6 +51,8 @@ class PlotWidget : public QWidget {
   int refresh_count() const { return refresh_count_; }
   /// How many times the widget actually painted itself (paintEvent; the benchmark's rate).
   int paint_count() const { return paint_count_; }
+  /// Wall-clock time spent in paintEvent so far (s): what the repaints cost the GUI thread.
+  double paint_seconds() const { return paint_seconds_; }
 
   /// Writes the plot as a PNG image. @throws InputError when the file cannot be written.
   void ExportPng(const QString& path) const;
@@ -65,6 +67,8 @@ class PlotWidget : public QWidget {
   void paintEvent(QPaintEvent* event) override;
 
  private:
+  void Paint();
+
   QString title_;
   QString x_label_;
   QString y_label_;
@@ -73,6 +77,7 @@ class PlotWidget : public QWidget {
   bool dirty_ = false;
   int refresh_count_ = 0;
   int paint_count_ = 0;
+  double paint_seconds_ = 0.0;
 };
 
 }  // namespace asl::app
