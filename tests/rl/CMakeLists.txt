@@ -40,3 +40,6 @@ asl_add_test(d3qn_test
   SOURCES d3qn_test.cpp
   LIBS asl::rl ${TORCH_LIBRARIES})
 target_include_directories(d3qn_test PRIVATE ${PROJECT_SOURCE_DIR}/rl/src)
+
+# The policies shipped in assets/policies/ load and drive (the app opens with one).
+asl_add_test(shipped_policy_test SOURCES shipped_policy_test.cpp LIBS asl::rl)
