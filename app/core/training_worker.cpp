@@ -94,17 +94,19 @@ void TrainingWorker::Run() {
         live_steps_.push_back(step);
       });
     };
-    rl::Trainer trainer(run_.trainer, make_env, callbacks);
-    emit Started(trainer.transfer_report().copied, trainer.transfer_report().skipped);
+    // PPO (rppo / ppo / conv) or D3QN, by run_.trainer.network.algo
+    const std::unique_ptr<rl::TrainingRun> trainer =
+        rl::MakeTrainingRun(run_.trainer, make_env, callbacks);
+    emit Started(trainer->transfer_report().copied, trainer->transfer_report().skipped);
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      trainer_ = &trainer;
-      if (stop_) trainer.RequestStop();
-      if (paused_) trainer.Pause();
+      trainer_ = trainer.get();
+      if (stop_) trainer->RequestStop();
+      if (paused_) trainer->Pause();
     }
     rl::RunSummary summary;
     try {
-      summary = trainer.Run();
+      summary = trainer->Run();
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex_);
       trainer_ = nullptr;

@@ -7,14 +7,15 @@
 #include <vector>
 
 #include "rl/exploration_run.h"
-#include "rl/trainer.h"
+#include "rl/training_run.h"
 #include "sim/world_spec.h"
 
 /// @file
 /// Training off the GUI thread: a Qt Core object whose Run() (called on a worker thread)
-/// builds the rl::Trainer for an exploration run and trains; the trainer's per-episode and
-/// per-update callbacks (on the training thread) copy their stats into queued signals. Stop()
-/// from any thread ends the run within one update; the trainer writes its checkpoint on stop.
+/// builds the trainer (rl::MakeTrainingRun: PPO or D3QN) for an exploration run and trains; the
+/// trainer's per-episode and per-update callbacks (on the training thread) copy their stats into
+/// queued signals. Stop() from any thread ends the run within one update; the trainer writes its
+/// checkpoint on stop.
 
 namespace asl::app {
 
@@ -60,9 +61,9 @@ class TrainingWorker : public QObject {
   sim::WorldSpec world_;
   rl::ExplorationRun run_;
   std::mutex mutex_;
-  rl::Trainer* trainer_ = nullptr;  ///< guarded by mutex_; set while Run() trains
-  bool stop_ = false;               ///< guarded by mutex_
-  bool paused_ = false;             ///< guarded by mutex_
+  rl::TrainingRun* trainer_ = nullptr;  ///< guarded by mutex_; set while Run() trains
+  bool stop_ = false;                   ///< guarded by mutex_
+  bool paused_ = false;                 ///< guarded by mutex_
   std::mutex live_mutex_;
   std::vector<TrainingStep> live_steps_;  ///< guarded by live_mutex_
 };
