@@ -269,8 +269,8 @@ const bool registered_train = RegisterCommand({
     .summary = "train the exploration policy (PPO / RPPO / D3QN) in a world",
     .usage = std::string("  --algo rppo|ppo|conv|d3qn  network (default rppo; d3qn: the dueling\n"
                          "                           double DQN baseline over 3 v x 5 omega)\n") +
-             kTrainUsage +
-             kEnvFlagsUsage + "  --json                   print the summary as JSON\n",
+             kTrainUsage + kEnvFlagsUsage +
+             "  --json                   print the summary as JSON\n",
     .run = [](Arguments& arguments) { return RunTraining(arguments, false); },
 });
 

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -26,10 +27,11 @@ using asl::figures::Curve;
 constexpr const char* kUsage =
     "usage:\n"
     "  asl-figures curves --out F.png [--csv F.csv] [--title T] [--y QUANTITY] [--x AXIS]\n"
-    "              [--window N] [--size WxH] [--level L] RUN[=LABEL] ...\n"
+    "              [--window N] [--size WxH] [--level L] [--max-x X] RUN[=LABEL] ...\n"
     "      QUANTITY: return (default), avg_reward, collision, length, mean_v\n"
     "      AXIS: env_steps (default), episode; --window: moving average over N episodes\n"
-    "      (default 100); --level L prints, per run, the first x where the curve reaches L\n"
+    "      (default 100); --level L prints, per run, the first x where the curve reaches L;\n"
+    "      --max-x X draws only x <= X (e.g. the common budget of runs of different length)\n"
     "  asl-figures velocities --out F.png [--csv F.csv] [--title T] [--size WxH] EXPLORE_DIR\n"
     "      v and omega over time from an `asl explore` folder (velocities.csv)\n";
 
@@ -110,6 +112,8 @@ int Curves(const Flags& flags) {
   const auto quantity = asl::figures::ParseEpisodeQuantity(y);
   const auto axis = asl::figures::ParseEpisodeAxis(x);
   const int window = ParseInt("window", Get(flags, "window", "100"), 1);
+  const double max_x = flags.values.count("max-x") != 0 ? std::stod(flags.values.at("max-x"))
+                                                        : std::numeric_limits<double>::infinity();
   const QString y_label = QuantityLabel(y) + QString(" (mean of %1 episodes)").arg(window);
   asl::app::PlotWidget plot(QString::fromStdString(Get(flags, "title", "")),
                             x == "episode" ? "episode" : "environment steps", y_label);
@@ -121,7 +125,9 @@ int Curves(const Flags& flags) {
     const Curve curve = asl::figures::EpisodeCurve(asl::figures::ReadCsv(dir + "/episodes.csv"),
                                                    quantity, axis, window);
     const int series = plot.AddSeries(QString::fromStdString(label), kColors[r % kColors.size()]);
-    for (size_t i = 0; i < curve.x.size(); ++i) plot.Append(series, curve.x[i], curve.y[i]);
+    for (size_t i = 0; i < curve.x.size() && curve.x[i] <= max_x; ++i) {
+      plot.Append(series, curve.x[i], curve.y[i]);
+    }
     if (flags.values.count("level") != 0) {
       const double level = std::stod(flags.values.at("level"));
       const double reach = asl::figures::FirstReach(curve, level);
@@ -166,8 +172,8 @@ int main(int argc, char** argv) {
   try {
     const std::string command = argv[1];
     if (command == "curves") {
-      return Curves(
-          ParseFlags(argc, argv, 2, {"out", "csv", "title", "y", "x", "window", "size", "level"}));
+      return Curves(ParseFlags(
+          argc, argv, 2, {"out", "csv", "title", "y", "x", "window", "size", "level", "max-x"}));
     }
     if (command == "velocities") {
       return Velocities(ParseFlags(argc, argv, 2, {"out", "csv", "title", "size"}));

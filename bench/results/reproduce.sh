@@ -63,9 +63,9 @@ for stage in "${stages[@]}"; do
         "$asl" explore --world "$worlds/$world.json" --policy "$out/complex-finetune/checkpoint.ckpt" --seconds 300 --seed 1 --out "$out/explore_$world" --json > "$out/explore_$world.json"
       done ;;
     figures)
-      "$figures" curves --out "$out/fig12_returns.png" --title "Episode return on simple.json" --window 100 \
+      "$figures" curves --out "$out/fig12_returns.png" --title "Episode return on simple.json" --window 100 --max-x $table2_steps \
         "$out/simple-rppo=RPPO" "$out/simple-ppo=PPO" "$out/simple-d3qn=D3QN"
-      "$figures" curves --out "$out/fig13_avg_reward.png" --title "Average instantaneous reward on simple.json" --y avg_reward --window 100 \
+      "$figures" curves --out "$out/fig13_avg_reward.png" --title "Average instantaneous reward on simple.json" --y avg_reward --window 100 --max-x $table2_steps \
         "$out/simple-rppo=RPPO" "$out/simple-ppo=PPO" "$out/simple-d3qn=D3QN"
       "$figures" curves --out "$out/transfer_returns.png" --title "complex.json: fine-tuned from simple.json vs from scratch" --window 100 \
         "$out/complex-finetune=RPPO fine-tuned" "$out/complex-scratch=RPPO from scratch"
