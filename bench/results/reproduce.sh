@@ -2,7 +2,7 @@
 # Regenerates the runs, evaluations and figures of docs/RESULTS.md. Usage:
 #   bench/results/reproduce.sh BUILD_DIR OUT_DIR [stage...]
 # BUILD_DIR holds app/asl and app/asl-figures (e.g. build/release); stages, in order (default
-# all): train-simple ppo-simple d3qn-simple finetune-complex scratch-complex eval explore figures export.
+# all): train-simple ppo-simple d3qn-simple conv-simple finetune-complex scratch-complex eval explore figures export.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
 # stopped training resumes with the same command (--resume).
@@ -11,7 +11,7 @@ build=${1:?build folder with app/asl}
 out=${2:?output folder}
 shift 2
 stages=("$@")
-[[ ${#stages[@]} -eq 0 ]] && stages=(train-simple ppo-simple d3qn-simple finetune-complex scratch-complex eval explore figures export)
+[[ ${#stages[@]} -eq 0 ]] && stages=(train-simple ppo-simple d3qn-simple conv-simple finetune-complex scratch-complex eval explore figures export)
 asl="$build/app/asl"
 figures="$build/app/asl-figures"
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -45,12 +45,14 @@ for stage in "${stages[@]}"; do
       train simple-ppo train --world "$worlds/simple.json" --algo ppo "${obs[@]}" --steps $table2_steps --seed 1 ;;
     d3qn-simple)
       train simple-d3qn train --world "$worlds/simple.json" --algo d3qn "${obs[@]}" --steps $table2_steps --seed 1 ;;
+    conv-simple)
+      train simple-conv train --world "$worlds/simple.json" --algo conv "${obs[@]}" --steps $table2_steps --seed 1 ;;
     finetune-complex)
       train complex-finetune finetune --from "$out/simple-rppo/checkpoint.ckpt" --world "$worlds/complex.json" "${obs[@]}" --steps $finetune_steps --seed 1 ;;
     scratch-complex)
       train complex-scratch train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --steps $finetune_steps --seed 1 ;;
     eval)
-      for ckpt in simple-rppo/checkpoint.ckpt simple-rppo/checkpoint_512k.ckpt simple-ppo/checkpoint.ckpt simple-d3qn/checkpoint.ckpt; do
+      for ckpt in simple-rppo/checkpoint.ckpt simple-rppo/checkpoint_512k.ckpt simple-ppo/checkpoint.ckpt simple-d3qn/checkpoint.ckpt simple-conv/checkpoint.ckpt; do
         [[ -f "$out/$ckpt" ]] || continue
         "$asl" eval --policy "$out/$ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_${ckpt//\//_}.json"
       done
@@ -63,6 +65,8 @@ for stage in "${stages[@]}"; do
         "$asl" explore --world "$worlds/$world.json" --policy "$out/complex-finetune/checkpoint.ckpt" --seconds 300 --seed 1 --out "$out/explore_$world" --json > "$out/explore_$world.json"
       done ;;
     figures)
+      "$figures" curves --out "$out/fig11_returns.png" --title "Episode return: separable vs conventional 3x3 conv" --window 100 --max-x $table2_steps \
+        "$out/simple-rppo=RPPO (separable)" "$out/simple-conv=conv (conventional)"
       "$figures" curves --out "$out/fig12_returns.png" --title "Episode return on simple.json" --window 100 --max-x $table2_steps \
         "$out/simple-rppo=RPPO" "$out/simple-ppo=PPO" "$out/simple-d3qn=D3QN"
       "$figures" curves --out "$out/fig13_avg_reward.png" --title "Average instantaneous reward on simple.json" --y avg_reward --window 100 --max-x $table2_steps \
