@@ -18,6 +18,7 @@
 #include "rl/ppo_math.h"
 
 #include "agent.h"
+#include "training_common.h"
 #include "worker_pool.h"
 
 namespace asl::rl {
@@ -29,26 +30,6 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::string RngToText(const std::mt19937_64& rng) {
-  std::ostringstream out;
-  out << rng;
-  return out.str();
-}
-
-void RngFromText(std::mt19937_64& rng, const std::string& text, const std::string& source) {
-  std::istringstream in(text);
-  in >> rng;
-  if (!in) throw InputError(source + ": rng: malformed generator state (the file is damaged)");
-}
-
-// A seed for env n's episode-seed generator, decorrelated from the run seed.
-uint64_t EnvSeed(uint64_t seed, int n) {
-  uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (static_cast<uint64_t>(n) + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
 constexpr const char* kEpisodesHeader =
     "episode,env_steps,update,env,return,length,collision,truncated,mean_v_mps,"
     "mean_abs_omega_radps";
@@ -56,45 +37,6 @@ constexpr const char* kUpdatesHeader =
     "update,env_steps,episodes,policy_loss,value_loss,entropy,clip_epsilon,learning_rate,"
     "approx_kl,clip_fraction,explained_variance,grad_norm,nan_restored,trunk_frozen,mean_return,"
     "steps_per_s,collect_steps_per_s,learner_gflops";
-
-// Keeps the header and the complete rows whose column `column` is below `limit` (resume: drop
-// the rows written after the checkpoint), rewritten atomically. A row with fewer fields than the
-// header, or without its newline, is the partial last write of a killed run and is dropped too.
-void TruncateCsv(const std::filesystem::path& path, const char* header, int column, int64_t limit) {
-  std::string kept = std::string(header) + "\n";
-  const auto field_count = [](const std::string& line) {
-    return std::count(line.begin(), line.end(), ',') + 1;
-  };
-  const auto expected_fields = field_count(header);
-  if (std::filesystem::exists(path)) {
-    std::istringstream in(ReadFile(path));
-    std::string line;
-    std::getline(in, line);  // header
-    while (std::getline(in, line)) {
-      if (line.empty() || in.eof() || field_count(line) != expected_fields) continue;
-      std::istringstream fields(line);
-      std::string field;
-      for (int i = 0; i <= column && std::getline(fields, field, ','); ++i) {
-      }
-      char* end = nullptr;
-      const long long value = std::strtoll(field.c_str(), &end, 10);
-      if (end != field.c_str() && *end == '\0' && value < limit) kept += line + "\n";
-    }
-  }
-  WriteFileAtomically(path, kept);
-}
-
-// Removes "<file>.tmp.*", the temporaries of WriteFileAtomically that a run killed mid-write
-// leaves behind (the file itself is then still the previous complete version).
-void RemoveStaleTemporaries(const std::filesystem::path& folder, const char* file) {
-  const std::string prefix = std::string(file) + ".tmp.";
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
-    if (entry.path().filename().string().rfind(prefix, 0) == 0) {
-      std::filesystem::remove(entry.path(), error);
-    }
-  }
-}
 
 }  // namespace
 
@@ -206,11 +148,11 @@ struct Trainer::Impl {
     const auto episodes_path = RunPath(kEpisodesFile);
     const auto updates_path = RunPath(kUpdatesFile);
     for (const char* file : {kCheckpointFile, kEpisodesFile, kUpdatesFile}) {
-      RemoveStaleTemporaries(options.run_dir, file);
+      internal::RemoveStaleTemporaries(options.run_dir, file);
     }
     if (resuming) {
-      TruncateCsv(episodes_path, kEpisodesHeader, 2, progress.updates);
-      TruncateCsv(updates_path, kUpdatesHeader, 0, progress.updates + 1);
+      internal::TruncateCsv(episodes_path, kEpisodesHeader, 2, progress.updates);
+      internal::TruncateCsv(updates_path, kUpdatesHeader, 0, progress.updates + 1);
     } else {
       WriteFileAtomically(episodes_path, std::string(kEpisodesHeader) + "\n");
       WriteFileAtomically(updates_path, std::string(kUpdatesHeader) + "\n");
@@ -231,8 +173,8 @@ struct Trainer::Impl {
       std::lock_guard lock(progress_mutex);
       c.progress = progress;
     }
-    c.trainer_rng = RngToText(rng);
-    for (const EnvSlot& slot : slots) c.env_rngs.push_back(RngToText(slot.seed_rng));
+    c.trainer_rng = internal::RngToText(rng);
+    for (const EnvSlot& slot : slots) c.env_rngs.push_back(internal::RngToText(slot.seed_rng));
     c.tensors = agent->ExportTensors(true);
     return c;
   }
@@ -566,7 +508,7 @@ Trainer::Trainer(const TrainerOptions& options_in, EnvFactory make_env, TrainerC
     EnvSlot& slot = im.slots[n];
     slot.obs.Resize(im.env_spec);
     slot.stacked.assign(static_cast<size_t>(im.image_size), 0.0f);
-    slot.seed_rng.seed(EnvSeed(o.seed, n));
+    slot.seed_rng.seed(internal::EnvSeed(o.seed, n));
   }
 
   // the network: fresh, resumed or transferred
@@ -590,9 +532,9 @@ Trainer::Trainer(const TrainerOptions& options_in, EnvFactory make_env, TrainerC
                 source + ": rng.envs: has " + std::to_string(resume_from->env_rngs.size()) +
                     " generators for " + std::to_string(o.num_envs) + " envs");
     im.agent->ImportTensors(resume_from->tensors, source);
-    RngFromText(im.rng, resume_from->trainer_rng, source);
+    internal::RngFromText(im.rng, resume_from->trainer_rng, source);
     for (int n = 0; n < o.num_envs; ++n) {
-      RngFromText(im.slots[n].seed_rng, resume_from->env_rngs[n], source);
+      internal::RngFromText(im.slots[n].seed_rng, resume_from->env_rngs[n], source);
     }
     im.progress = resume_from->progress;
     im.resumed = true;

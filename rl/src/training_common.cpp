@@ -1,5 +1,6 @@
 #include "training_common.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
@@ -29,22 +30,38 @@ uint64_t EnvSeed(uint64_t seed, int n) {
 
 void TruncateCsv(const std::filesystem::path& path, const char* header, int column, int64_t limit) {
   std::string kept = std::string(header) + "\n";
+  const auto field_count = [](const std::string& line) {
+    return std::count(line.begin(), line.end(), ',') + 1;
+  };
+  const auto expected_fields = field_count(header);
   if (std::filesystem::exists(path)) {
     std::istringstream in(ReadFile(path));
     std::string line;
     std::getline(in, line);  // header
     while (std::getline(in, line)) {
-      if (line.empty()) continue;
+      if (line.empty() || in.eof() || field_count(line) != expected_fields) continue;
       std::istringstream fields(line);
       std::string field;
       for (int i = 0; i <= column && std::getline(fields, field, ','); ++i) {
       }
       char* end = nullptr;
       const long long value = std::strtoll(field.c_str(), &end, 10);
-      if (end != field.c_str() && value < limit) kept += line + "\n";
+      if (end != field.c_str() && *end == '\0' && value < limit) kept += line + "\n";
     }
   }
   WriteFileAtomically(path, kept);
+}
+
+// Removes "<file>.tmp.*", the temporaries of WriteFileAtomically that a run killed mid-write
+// leaves behind (the file itself is then still the previous complete version).
+void RemoveStaleTemporaries(const std::filesystem::path& folder, const char* file) {
+  const std::string prefix = std::string(file) + ".tmp.";
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) {
+      std::filesystem::remove(entry.path(), error);
+    }
+  }
 }
 
 }  // namespace asl::rl::internal
