@@ -69,6 +69,24 @@ std::vector<TrainingStep> TrainingWorker::TakeLiveSteps() {
   return steps;
 }
 
+std::vector<rl::GradientStepStats> TrainingWorker::TakeGradientSteps() {
+  std::vector<rl::GradientStepStats> steps;
+  std::lock_guard<std::mutex> lock(live_mutex_);
+  steps.swap(gradient_steps_);
+  return steps;
+}
+
+namespace {
+
+// Appends to a live trace that nobody may be collecting: beyond `max_size` the older half goes.
+template <typename T>
+void AppendBounded(std::vector<T>& trace, const T& item, size_t max_size) {
+  if (trace.size() >= max_size) trace.erase(trace.begin(), trace.begin() + max_size / 2);
+  trace.push_back(item);
+}
+
+}  // namespace
+
 void TrainingWorker::Run() {
   try {
     const std::filesystem::path run_dir = run_.trainer.run_dir;
@@ -81,6 +99,10 @@ void TrainingWorker::Run() {
     rl::TrainerCallbacks callbacks;
     callbacks.on_episode = [this](const rl::EpisodeStats& stats) { emit Episode(stats); };
     callbacks.on_update = [this](const rl::UpdateStats& stats) { emit Update(stats); };
+    callbacks.on_gradient_step = [this](const rl::GradientStepStats& step) {
+      std::lock_guard<std::mutex> lock(live_mutex_);
+      AppendBounded(gradient_steps_, step, kMaxLiveSteps);
+    };
     // env 0 also reports its steps: the live trace between updates
     rl::EnvFactory make_env = [this, factory = rl::MakeExplorationEnvFactory(world_, robot, env)](
                                   int env_index) -> std::unique_ptr<rl::Env> {
@@ -88,10 +110,7 @@ void TrainingWorker::Run() {
       if (env_index != 0) return made;
       return std::make_unique<RecordingEnv>(std::move(made), [this](const TrainingStep& step) {
         std::lock_guard<std::mutex> lock(live_mutex_);
-        if (live_steps_.size() >= kMaxLiveSteps) {
-          live_steps_.erase(live_steps_.begin(), live_steps_.begin() + kMaxLiveSteps / 2);
-        }
-        live_steps_.push_back(step);
+        AppendBounded(live_steps_, step, kMaxLiveSteps);
       });
     };
     // PPO (rppo / ppo / conv) or D3QN, by run_.trainer.network.algo

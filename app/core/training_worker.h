@@ -19,7 +19,8 @@
 
 namespace asl::app {
 
-/// One control step of env 0 while training: the live trace the GUI plots between updates.
+/// One control step of env 0 while training: the live trace the GUI plots while the envs
+/// collect (the learner's gradient steps are the trace while they wait).
 struct TrainingStep {
   int64_t step = 0;          ///< env 0's step count over the run, from 1
   double reward = 0.0;       ///< the step's reward
@@ -47,6 +48,9 @@ class TrainingWorker : public QObject {
   /// ones are dropped when nobody collects them). Any thread; the GUI calls it from its timer.
   std::vector<TrainingStep> TakeLiveSteps();
   static constexpr size_t kMaxLiveSteps = 4096;
+  /// The learner's gradient steps since the previous call, oldest first (PPO only; at most
+  /// kMaxLiveSteps, as TakeLiveSteps): the live trace while the actors wait for the update.
+  std::vector<rl::GradientStepStats> TakeGradientSteps();
 
  signals:
   /// The trainer is built and about to train. From a transfer source (fine-tuning) it copied
@@ -65,7 +69,8 @@ class TrainingWorker : public QObject {
   bool stop_ = false;                   ///< guarded by mutex_
   bool paused_ = false;                 ///< guarded by mutex_
   std::mutex live_mutex_;
-  std::vector<TrainingStep> live_steps_;  ///< guarded by live_mutex_
+  std::vector<TrainingStep> live_steps_;               ///< guarded by live_mutex_
+  std::vector<rl::GradientStepStats> gradient_steps_;  ///< guarded by live_mutex_
 };
 
 }  // namespace asl::app

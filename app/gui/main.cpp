@@ -79,11 +79,9 @@ int main(int argc, char** argv) {
         {.settings_path = folder.filePath("settings.ini"), .restore_layout = false});
     window.document()->Load(QStringLiteral(ASL_ASSETS_DIR "/worlds/simple.json"));
     asl::app::TrainOptions options;
+    // what Run ▸ Train trains with fresh settings (8 envs, rollout 128, the default RPPO), for
+    // <steps> env steps
     options.trainer.total_steps = parser.value(bench_option).toLongLong();
-    options.trainer.num_envs = 2;
-    options.trainer.ppo.rollout_length = 64;
-    options.trainer.ppo.minibatch_size = 64;
-    options.env.max_steps = 64;
     auto* train = new asl::app::TrainController(&window, options);
     window.resize(1280, 800);
     window.show();
@@ -133,10 +131,13 @@ int main(int argc, char** argv) {
       paints += plot->paint_count();
     }
     std::printf(
-        "{\"live_data_ticks\": %d, \"live_plot_paints\": %d, \"mean_paint_ms\": %.3f, "
+        "{\"data_ticks_per_s\": %.1f, \"longest_data_gap_ms\": %lld, \"live_data_ticks\": %d, "
+        "\"live_plot_paints\": %d, \"mean_paint_ms\": %.3f, "
         "\"gui_thread_painting_fraction\": %.4f,\n",
-        train->live_data_ticks(), train->live_plot()->paint_count(),
-        paints > 0 ? 1000.0 * paint_seconds / paints : 0.0, paint_seconds / seconds);
+        data_seconds > 0 ? train->data_ticks() / data_seconds : 0.0,
+        static_cast<long long>(train->longest_data_gap_ms()), train->live_data_ticks(),
+        train->live_plot()->paint_count(), paints > 0 ? 1000.0 * paint_seconds / paints : 0.0,
+        paint_seconds / seconds);
     std::printf(
         " \"train_seconds\": %.2f, \"seconds_with_data\": %.2f, \"longest_stall_ms\": %lld, "
         "\"return_plot_paints_per_s\": %.1f, \"reward_plot_paints_per_s\": %.1f, "

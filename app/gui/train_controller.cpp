@@ -253,6 +253,10 @@ TrainController::TrainController(MainWindow* window, const TrainOptions& options
   loss_plot_->AddSeries(QStringLiteral("value loss"), QColor(40, 150, 60));
   loss_plot_->AddSeries(QStringLiteral("entropy"), QColor(140, 60, 200));
   loss_plot_->AddSeries(QStringLiteral("epsilon"), QColor(200, 140, 20));
+  // the learner's live trace: each minibatch at its fraction of the update in progress, so the
+  // plot moves while the actors wait (the per-update points above are these steps' means)
+  loss_plot_->AddSeries(QStringLiteral("policy loss, per minibatch"), QColor(235, 150, 150));
+  loss_plot_->AddSeries(QStringLiteral("value loss, per minibatch"), QColor(150, 205, 160));
   live_plot_ = new PlotWidget(QStringLiteral("Env 0, step by step"), QStringLiteral("env 0 step"),
                               QStringLiteral("reward, v (m/s)"));
   live_plot_->setObjectName("live_plot");
@@ -462,6 +466,10 @@ bool TrainController::Launch(rl::ExplorationRun run, const sim::WorldSpec& world
   return_sum_ = 0.0;
   rewards_.clear();
   reward_sum_ = 0.0;
+  data_ticks_ = 0;
+  live_data_ticks_ = 0;
+  longest_data_gap_ms_ = 0;
+  last_data_tick_.invalidate();
   total_steps_ = run.trainer.total_steps;
   run_world_ = QString::fromStdString(run.world_path);
   last_run_ = run;
@@ -546,11 +554,25 @@ void TrainController::OnTimer() {
       live_plot_->Append(0, static_cast<double>(step.step), step.reward);
       live_plot_->Append(1, static_cast<double>(step.step), step.v_mps);
     }
+    // and the learner's gradient steps since the last tick
+    for (const rl::GradientStepStats& step : worker_->TakeGradientSteps()) {
+      const double x = static_cast<double>(step.update - 1) +
+                       static_cast<double>(step.step) / std::max(1, step.steps_in_update);
+      loss_plot_->Append(4, x, step.policy_loss);
+      loss_plot_->Append(5, x, step.value_loss);
+    }
   }
-  return_plot_->Refresh();
-  reward_plot_->Refresh();
-  loss_plot_->Refresh();
-  live_plot_->Refresh();
+  bool drew = return_plot_->Refresh();
+  drew = reward_plot_->Refresh() || drew;
+  drew = loss_plot_->Refresh() || drew;
+  drew = live_plot_->Refresh() || drew;
+  if (drew && thread_ != nullptr) {
+    ++data_ticks_;
+    if (last_data_tick_.isValid()) {
+      longest_data_gap_ms_ = std::max(longest_data_gap_ms_, last_data_tick_.elapsed());
+    }
+    last_data_tick_.start();
+  }
   // the ETA between updates too (the progress itself moves per update)
   if (thread_ != nullptr && progress_->value() > 0) {
     const double fraction = progress_->value() / 1000.0;

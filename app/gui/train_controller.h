@@ -24,10 +24,11 @@ class QWidget;
 /// Run ▸ Train… / Fine-tune… / Stop training / Training settings…, File ▸ Overlay run… and
 /// Save checkpoint…: trains on a worker thread and plots the run's own numbers as they arrive
 /// (episode return with a moving average and the average instantaneous reward per episode from
-/// the episode callbacks; policy and value loss, entropy and ε from the update callbacks; env
-/// 0's reward and speed step by step), with a progress bar and ETA in the status bar. A second
-/// run's episodes.csv can be overlaid (e.g. transfer vs. from scratch). Closing the window while
-/// training asks, then stops (the trainer writes its checkpoint) and joins.
+/// the episode callbacks; policy and value loss, entropy and ε from the update callbacks, and
+/// the losses of each minibatch while the learner works; env 0's reward and speed step by step),
+/// with a progress bar and ETA in the status bar. A second run's episodes.csv can be overlaid (e.g.
+/// transfer vs. from scratch). Closing the window while training asks, then stops (the trainer
+/// writes its checkpoint) and joins.
 
 namespace asl::app {
 
@@ -135,8 +136,14 @@ class TrainController : public QObject {
   PlotWidget* live_plot() const { return live_plot_; }
   /// The checkpoint of the last finished run (empty before).
   const QString& last_checkpoint() const { return last_checkpoint_; }
-  /// Redraw-timer ticks that brought new env-0 steps (each repaints the live plot once).
+  /// Redraw-timer ticks of the run in progress (or the last) that brought new env-0 steps
+  /// (each repaints the live plot once).
   int live_data_ticks() const { return live_data_ticks_; }
+  /// Redraw-timer ticks of the run that brought new data to at least one plot (env 0's steps,
+  /// the learner's gradient steps, episodes or updates), and the longest time between two of
+  /// them (ms): how steadily the plots move while training runs.
+  int data_ticks() const { return data_ticks_; }
+  qint64 longest_data_gap_ms() const { return longest_data_gap_ms_; }
   /// The run being trained, or the last one (options as given to the worker).
   const std::optional<rl::ExplorationRun>& last_run() const { return last_run_; }
 
@@ -180,8 +187,11 @@ class TrainController : public QObject {
   std::vector<double> rewards_;
   double reward_sum_ = 0.0;  ///< over the last moving_average_episodes average rewards
   int live_data_ticks_ = 0;
-  int64_t total_steps_ = 0;  ///< of the run in progress (the progress bar's 100 %)
-  QString run_world_;        ///< the world file of the run in progress
+  int data_ticks_ = 0;
+  qint64 longest_data_gap_ms_ = 0;
+  QElapsedTimer last_data_tick_;  ///< since the last tick that drew new data
+  int64_t total_steps_ = 0;       ///< of the run in progress (the progress bar's 100 %)
+  QString run_world_;             ///< the world file of the run in progress
   QString last_checkpoint_;
   std::optional<rl::ExplorationRun> last_run_;
   // the overlaid run (kept across ClearPoints of a new run)

@@ -84,17 +84,22 @@ int main(int argc, char** argv) {
   // the first update warms up allocations and caches; time the rest
   RunSummary total{};
   int seen = 0;
-  Trainer trainer(
-      o, [task](int) { return std::make_unique<BrightTargetEnv>(task); },
-      {.on_episode = {}, .on_update = [&](const UpdateStats& u) {
-         if (++seen == 1) return;
-         total.collect_seconds += o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s;
-         const double all = o.num_envs * o.ppo.rollout_length / u.steps_per_s;
-         total.update_seconds += all - o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s;
-         total.learner_gflops +=
-             u.learner_gflops * (all - o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s);
-         total.steps_this_run += o.num_envs * o.ppo.rollout_length;
-       }});
+  Trainer trainer(o, [task](int) { return std::make_unique<BrightTargetEnv>(task); },
+                  {.on_episode = {},
+                   .on_update =
+                       [&](const UpdateStats& u) {
+                         if (++seen == 1) return;
+                         total.collect_seconds +=
+                             o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s;
+                         const double all = o.num_envs * o.ppo.rollout_length / u.steps_per_s;
+                         total.update_seconds +=
+                             all - o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s;
+                         total.learner_gflops +=
+                             u.learner_gflops *
+                             (all - o.num_envs * o.ppo.rollout_length / u.collect_steps_per_s);
+                         total.steps_this_run += o.num_envs * o.ppo.rollout_length;
+                       },
+                   .on_gradient_step = {}});
   // batched inference alone, as the actors run it
   double inference_ms = 0.0;
   {

@@ -186,7 +186,8 @@ void Agent::Act(const float* images, const float* states, int batch, float* mean
 }
 
 LearnerStats Agent::Update(const RolloutView& r, const UpdateSchedule& schedule,
-                           std::mt19937_64& rng) {
+                           std::mt19937_64& rng,
+                           const std::function<void(const GradientStepStats&)>& on_step) {
   Impl& im = *impl_;
   const NetworkInput& in = im.net->input;
   const int64_t k = r.size;
@@ -270,12 +271,21 @@ LearnerStats Agent::Update(const RolloutView& r, const UpdateSchedule& schedule,
     }
     im.AdamStep(schedule.learning_rate, schedule.freeze_trunk);
     ++stats.gradient_steps;
-    stats.policy_loss += loss.policy.item<double>();
-    stats.value_loss += loss.value.item<double>();
-    stats.entropy += loss.entropy.item<double>();
-    stats.approx_kl += loss.approx_kl.item<double>();
+    GradientStepStats step;
+    step.step = stats.gradient_steps;
+    step.steps_in_update = static_cast<int>(minibatches.size());
+    step.policy_loss = loss.policy.item<double>();
+    step.value_loss = loss.value.item<double>();
+    step.entropy = loss.entropy.item<double>();
+    step.approx_kl = loss.approx_kl.item<double>();
+    step.grad_norm = grad_norm;
+    stats.policy_loss += step.policy_loss;
+    stats.value_loss += step.value_loss;
+    stats.entropy += step.entropy;
+    stats.approx_kl += step.approx_kl;
     stats.clip_fraction += loss.clip_fraction.item<double>();
     stats.grad_norm += grad_norm;
+    if (on_step) on_step(step);
   }
   if (stats.gradient_steps > 0) {
     const double n = stats.gradient_steps;

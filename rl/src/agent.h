@@ -4,6 +4,7 @@
 // only agent.cpp and network.cpp pay for including torch.
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <random>
 #include <string>
@@ -12,6 +13,7 @@
 #include "rl/checkpoint.h"
 #include "rl/network.h"
 #include "rl/options.h"
+#include "rl/trainer.h"
 
 namespace asl::rl::internal {
 
@@ -69,8 +71,10 @@ class Agent {
 
   /// One PPO update over `rollout` (minibatches drawn with `rng`). A non-finite loss or
   /// gradient norm stops it and restores the state from before it (LearnerStats::nan_restored).
+  /// `on_step`, when set, gets each applied gradient step (`update` left 0 for the caller).
   LearnerStats Update(const RolloutView& rollout, const UpdateSchedule& schedule,
-                      std::mt19937_64& rng);
+                      std::mt19937_64& rng,
+                      const std::function<void(const GradientStepStats&)>& on_step = {});
 
   /// "net.*" parameters and, with `include_optimizer`, "adam.*" state.
   std::vector<NamedTensor> ExportTensors(bool include_optimizer) const;

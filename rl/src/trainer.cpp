@@ -393,7 +393,15 @@ RunSummary Trainer::Impl::Run() {
     view.values = values.data();
     internal::Agent::SetThreads(options.learner_threads);
     const auto update_start = Clock::now();
-    const internal::LearnerStats learned = agent->Update(view, schedule, rng);
+    std::function<void(const GradientStepStats&)> on_step;
+    if (callbacks.on_gradient_step) {
+      on_step = [this, update = start.updates + 1](const GradientStepStats& step) {
+        GradientStepStats reported = step;
+        reported.update = update;
+        callbacks.on_gradient_step(reported);
+      };
+    }
+    const internal::LearnerStats learned = agent->Update(view, schedule, rng, on_step);
     const double update_seconds = SecondsSince(update_start);
 
     // bookkeeping

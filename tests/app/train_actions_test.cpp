@@ -190,6 +190,17 @@ void TrainActionsTest::trainDialogValuesReachTheRun() {
   QVERIFY(std::abs(csv_sum - plotted_sum) < 1e-3);
   // env 0's live trace: 16 steps of one rollout
   QCOMPARE(train_->live_plot()->series().at(0).points.size(), size_t{16});
+  // the learner's trace: the one update's 2 minibatches at x = 0.5 and 1, whose mean is the
+  // update's point
+  const auto& update_loss = train_->loss_plot()->series().at(0).points;
+  const auto& minibatch_loss = train_->loss_plot()->series().at(4).points;
+  QCOMPARE(update_loss.size(), size_t{1});
+  QCOMPARE(minibatch_loss.size(), size_t{2});
+  QCOMPARE(minibatch_loss[0].x(), 0.5);
+  QCOMPARE(minibatch_loss[1].x(), 1.0);
+  QVERIFY(std::abs((minibatch_loss[0].y() + minibatch_loss[1].y()) / 2 - update_loss[0].y()) <
+          1e-6);
+  QCOMPARE(train_->loss_plot()->series().at(5).points.size(), size_t{2});
 
   // remembered for the next time the dialog opens
   const TrainSetup remembered = TrainSetup::Load(window_->settings());

@@ -326,7 +326,8 @@ TEST(D3qnTrainerTest, LearnsTheBarChoiceTaskAndThePolicyActsGreedily) {
   D3qnTrainer trainer(
       o, BarFactory(),
       {.on_episode = [&](const EpisodeStats& e) { returns.push_back(e.episode_return); },
-       .on_update = [&](const UpdateStats& u) { generic.push_back(u); }},
+       .on_update = [&](const UpdateStats& u) { generic.push_back(u); },
+       .on_gradient_step = {}},
       [&](const D3qnUpdateStats& u) { records.push_back(u); });
   const RunSummary summary = trainer.Run();
   EXPECT_EQ(summary.progress.env_steps, 3200);
@@ -446,9 +447,10 @@ TEST(D3qnTrainerTest, StopThenResumeContinuesTheRunWithAnEmptyReplay) {
   o.resume = true;
   o.seed = 99;  // ignored on resume: the checkpoint's seed is the run's
   std::vector<EpisodeStats> episodes;
-  D3qnTrainer resumed(
-      o, BarFactory(),
-      {.on_episode = [&](const EpisodeStats& e) { episodes.push_back(e); }, .on_update = {}});
+  D3qnTrainer resumed(o, BarFactory(),
+                      {.on_episode = [&](const EpisodeStats& e) { episodes.push_back(e); },
+                       .on_update = {},
+                       .on_gradient_step = {}});
   EXPECT_TRUE(resumed.resumed());
   EXPECT_EQ(resumed.options().seed, 7u);
   EXPECT_EQ(resumed.progress().updates, 4);

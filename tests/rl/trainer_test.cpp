@@ -74,7 +74,8 @@ TEST(TrainerTest, LearnsTheBrightTargetTask) {
   Trainer trainer(
       o, Factory(),
       {.on_episode = [&](const EpisodeStats& e) { returns.push_back(e.episode_return); },
-       .on_update = [&](const UpdateStats& u) { updates.push_back(u); }});
+       .on_update = [&](const UpdateStats& u) { updates.push_back(u); },
+       .on_gradient_step = {}});
   const RunSummary summary = trainer.Run();
   ASSERT_EQ(summary.progress.updates, 30);
   ASSERT_GT(returns.size(), 100u);
@@ -127,6 +128,44 @@ TEST(TrainerTest, LearnsTheBrightTargetTask) {
   EXPECT_LT(noisy1.mean_return, eval.mean_return);
 }
 
+TEST(TrainerTest, ReportsEveryGradientStepBeforeItsUpdate) {
+  TrainerOptions o = SmallRun(3);
+  std::vector<GradientStepStats> steps;
+  std::vector<UpdateStats> updates;
+  std::vector<size_t> steps_at_update;
+  Trainer trainer(o, Factory(),
+                  {.on_episode = {},
+                   .on_update =
+                       [&](const UpdateStats& u) {
+                         updates.push_back(u);
+                         steps_at_update.push_back(steps.size());
+                       },
+                   .on_gradient_step = [&](const GradientStepStats& g) { steps.push_back(g); }});
+  trainer.Run();
+  const int per_update = o.ppo.num_minibatches;
+  ASSERT_EQ(updates.size(), 3u);
+  ASSERT_EQ(steps.size(), 3u * per_update);
+  for (size_t u = 0; u < updates.size(); ++u) {
+    // all of an update's steps arrive before its on_update, numbered 1..n, and their losses
+    // average to the update's
+    EXPECT_EQ(steps_at_update[u], (u + 1) * per_update);
+    double policy = 0.0, value = 0.0, entropy = 0.0;
+    for (int i = 0; i < per_update; ++i) {
+      const GradientStepStats& g = steps[u * per_update + i];
+      EXPECT_EQ(g.update, updates[u].update);
+      EXPECT_EQ(g.step, i + 1);
+      EXPECT_EQ(g.steps_in_update, per_update);
+      EXPECT_TRUE(std::isfinite(g.grad_norm) && g.grad_norm > 0.0);
+      policy += g.policy_loss / per_update;
+      value += g.value_loss / per_update;
+      entropy += g.entropy / per_update;
+    }
+    EXPECT_NEAR(policy, updates[u].policy_loss, 1e-9);
+    EXPECT_NEAR(value, updates[u].value_loss, 1e-9);
+    EXPECT_NEAR(entropy, updates[u].entropy, 1e-9);
+  }
+}
+
 TEST(TrainerTest, SameSeedSameRun) {
   auto run = [](uint64_t seed) {
     TrainerOptions o = SmallRun(2);
@@ -139,7 +178,8 @@ TEST(TrainerTest, SameSeedSameRun) {
              [&](const UpdateStats& u) {
                trace.push_back(u.policy_loss);
                trace.push_back(u.value_loss);
-             }});
+             },
+         .on_gradient_step = {}});
     trainer.Run();
     return trace;
   };
@@ -155,9 +195,13 @@ TEST(TrainerTest, StopThenResumeContinuesTheCurveWithoutDuplicates) {
   o.checkpoint_every_updates = 1;
   {
     Trainer* self = nullptr;
-    Trainer trainer(o, Factory(), {.on_episode = {}, .on_update = [&](const UpdateStats& u) {
-                                     if (u.update == 2) self->RequestStop();
-                                   }});
+    Trainer trainer(o, Factory(),
+                    {.on_episode = {},
+                     .on_update =
+                         [&](const UpdateStats& u) {
+                           if (u.update == 2) self->RequestStop();
+                         },
+                     .on_gradient_step = {}});
     self = &trainer;
     const RunSummary summary = trainer.Run();
     EXPECT_TRUE(summary.stopped);
@@ -224,7 +268,8 @@ TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
                   Factory(BrightTargetOptions{
                       .channels = 3, .height = 36, .width = 48, .state_size = 2, .max_steps = 30}),
                   {.on_episode = {},
-                   .on_update = [&](const UpdateStats& u) { frozen.push_back(u.trunk_frozen); }});
+                   .on_update = [&](const UpdateStats& u) { frozen.push_back(u.trunk_frozen); },
+                   .on_gradient_step = {}});
   EXPECT_EQ(trainer.transfer_report().skipped, 0);
   EXPECT_GT(trainer.transfer_report().copied, 10);
   trainer.Run();
@@ -258,7 +303,8 @@ TEST(TrainerTest, StopDuringCollectionDropsThePartialRollout) {
                        [&](const EpisodeStats&) {
                          if (++episodes_seen == 1) self->RequestStop();
                        },
-                   .on_update = {}});
+                   .on_update = {},
+                   .on_gradient_step = {}});
   self = &trainer;
   const RunSummary summary = trainer.Run();
   EXPECT_TRUE(summary.stopped);

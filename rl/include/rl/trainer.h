@@ -72,6 +72,19 @@ struct UpdateStats {
   double learner_gflops = 0.0;       ///< counted FLOPs (3 × forward) / update seconds
 };
 
+/// One gradient step of an update in progress: the learner's live trace, so that a GUI has
+/// something new to draw while the actors idle (about half of each update).
+struct GradientStepStats {
+  int64_t update = 0;        ///< the update in progress (1-based, as UpdateStats::update)
+  int step = 0;              ///< this gradient step within it (1-based)
+  int steps_in_update = 0;   ///< gradient steps the update will take
+  double policy_loss = 0.0;  ///< clipped surrogate loss of this minibatch
+  double value_loss = 0.0;   ///< value loss of this minibatch
+  double entropy = 0.0;      ///< mean entropy of the policy on this minibatch
+  double approx_kl = 0.0;    ///< of this minibatch
+  double grad_norm = 0.0;    ///< before clipping
+};
+
 /// Totals of a `Run()`.
 struct RunSummary {
   TrainingProgress progress;         ///< at the end
@@ -85,10 +98,15 @@ struct RunSummary {
   int64_t nan_restored_updates = 0;  ///< updates stopped and restored (UpdateStats::nan_restored)
 };
 
-/// Callbacks, called on the training thread. Either may be empty.
+/// Callbacks, called on the training thread. Any may be empty.
 struct TrainerCallbacks {
   std::function<void(const EpisodeStats&)> on_episode;
   std::function<void(const UpdateStats&)> on_update;
+  /// After each applied gradient step of a PPO update, before the update's on_update. If a
+  /// later minibatch of the same update blows up (UpdateStats::nan_restored), the steps already
+  /// reported are undone: their losses were measured, but the weights are those before the
+  /// update. D3QN does not call it: it learns between env steps, so its env trace never pauses.
+  std::function<void(const GradientStepStats&)> on_gradient_step;
 };
 
 class Trainer {
