@@ -24,7 +24,6 @@ ActiveSlamWorker::ActiveSlamWorker(std::unique_ptr<ActiveSlamSession> session,
       scene_(world, robot),
       viewer_(options.viewer) {
   view_.orbit = sim::ViewerCamera::Overview(world);
-  qRegisterMetaType<std::shared_ptr<const asl::app::ActiveSlamFrame>>();
 }
 
 ActiveSlamWorker::~ActiveSlamWorker() = default;
@@ -57,6 +56,26 @@ void ActiveSlamWorker::RequestExport(const QString& folder) {
   wake_.notify_all();
 }
 
+template <typename Fill>
+void ActiveSlamWorker::Post(Fill fill) {
+  bool notify = false;
+  {
+    std::lock_guard<std::mutex> lock(outbox_mutex_);
+    fill(outbox_);
+    notify = !outbox_notified_;
+    outbox_notified_ = true;
+  }
+  if (notify) emit OutputReady();
+}
+
+ActiveSlamWorkerOutput ActiveSlamWorker::TakeOutput() {
+  ActiveSlamWorkerOutput output;
+  std::lock_guard<std::mutex> lock(outbox_mutex_);
+  std::swap(output, outbox_);
+  outbox_notified_ = false;
+  return output;
+}
+
 void ActiveSlamWorker::ServeExport() {
   std::optional<QString> folder;
   {
@@ -64,15 +83,16 @@ void ActiveSlamWorker::ServeExport() {
     folder.swap(export_folder_);
   }
   if (!folder) return;
+  ActiveSlamExport done{.folder = *folder, .error = {}};
   try {
     session_->WriteOutputs(folder->toStdString());
-    emit Exported(*folder, QString());
   } catch (const std::exception& error) {
-    emit Exported(*folder, QString::fromStdString(error.what()));
+    done.error = QString::fromStdString(error.what());
   }
+  Post([&done](ActiveSlamWorkerOutput& outbox) { outbox.exports.push_back(std::move(done)); });
 }
 
-void ActiveSlamWorker::Publish(double steps_per_s) {
+void ActiveSlamWorker::Publish(double steps_per_s, bool paused) {
   auto frame = std::make_shared<ActiveSlamFrame>();
   const std::vector<ActiveSlamStep>& steps = session_->steps();
   frame->time_s = steps.empty() ? 0.0 : steps.back().time_s;
@@ -101,12 +121,20 @@ void ActiveSlamWorker::Publish(double steps_per_s) {
                                            : sim::ViewerCamera::OrbitPose(view.orbit));
   frame->done = session_->done();
   frame->stop_reason = session_->stop_reason();
-  emit FrameReady(std::move(frame));
+  frame->paused = paused;
+  Post([&frame](ActiveSlamWorkerOutput& outbox) {
+    if (outbox.frame != nullptr) {
+      // the GUI has not taken the previous frame: its steps go first
+      frame->new_steps.insert(frame->new_steps.begin(), outbox.frame->new_steps.begin(),
+                              outbox.frame->new_steps.end());
+    }
+    outbox.frame = std::move(frame);
+  });
 }
 
 void ActiveSlamWorker::Run() {
   try {
-    Publish(0.0);
+    Publish(0.0, false);
     const Clock::time_point start = Clock::now();
     double sim_at_start_s = 0.0;  // simulated time when pacing (re)started
     Clock::time_point pace_start = start;
@@ -114,11 +142,17 @@ void ActiveSlamWorker::Run() {
     int steps_since_rate = 0;
     Clock::time_point rate_start = start;
     double steps_per_s = 0.0;
-    bool was_paused = false;
+    bool was_paused = false;        // holding: paused or done
+    bool published_paused = false;  // the paused flag of the last frame published
     while (!stop_) {
       ServeExport();
-      if (paused_ || session_->done()) {
-        if (!was_paused) Publish(0.0);
+      const bool paused = paused_;
+      if (paused || session_->done()) {
+        // one frame when the hold begins (and when a pause starts or ends while done)
+        if (!was_paused || published_paused != paused) {
+          Publish(0.0, paused);
+          published_paused = paused;
+        }
         was_paused = true;
         std::unique_lock<std::mutex> lock(mutex_);
         wake_.wait_for(lock, std::chrono::milliseconds(50), [this] {
@@ -146,15 +180,16 @@ void ActiveSlamWorker::Run() {
         if (ahead_s > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(ahead_s));
       }
       if (SecondsSince(last_frame) >= options_.frame_period_s || session_->done()) {
-        Publish(steps_per_s);
+        Publish(steps_per_s, false);
+        published_paused = false;
         last_frame = Clock::now();
       }
     }
     ServeExport();
   } catch (const std::exception& error) {
-    emit Failed(QString::fromStdString(error.what()));
+    const QString message = QString::fromStdString(error.what());
+    Post([&message](ActiveSlamWorkerOutput& outbox) { outbox.failure = message; });
   }
-  emit Finished();
 }
 
 }  // namespace asl::app

@@ -19,8 +19,11 @@
 
 /// @file
 /// The Active SLAM session on a worker thread: a Qt Core object that owns an
-/// ActiveSlamSession, steps it in Run() (on the thread it was moved to) and hands copies of
-/// what the GUI shows (map, camera image, scan, new steps) out by queued signals. The GUI
+/// ActiveSlamSession and steps it in Run() (called on a worker thread). What the GUI shows
+/// (map, camera image, scan, new steps), finished exports and a failure go into the worker's
+/// outbox, a std::mutex-guarded value the GUI drains with TakeOutput() when the payload-free
+/// OutputReady() signal (queued) tells it to. The hand-over is a std::mutex that
+/// ThreadSanitizer sees, not Qt's event queue (whose lock an uninstrumented Qt hides). The GUI
 /// thread never touches the session; it only sets atomics (pause, stop, teleop command) and
 /// queues exports, which the worker serves between steps.
 
@@ -40,6 +43,24 @@ struct ActiveSlamFrame {
   sim::RgbdImage view;                      ///< the 3D view (viewer camera), robot included
   bool done = false;                        ///< the session stopped by itself
   std::string stop_reason;                  ///< why, when done
+  /// The worker holds (paused): the frame it publishes when a pause takes effect (a step in
+  /// flight when the pause was asked for finishes first). No step follows until it resumes.
+  bool paused = false;
+};
+
+/// An export the worker finished.
+struct ActiveSlamExport {
+  QString folder;  ///< as given to RequestExport
+  QString error;   ///< empty on success
+};
+
+/// What the worker handed out since the GUI last took it.
+struct ActiveSlamWorkerOutput {
+  /// The newest frame (null when none): when the GUI did not take the frames before it, their
+  /// new_steps are prepended to its own, so every step reaches the GUI exactly once, in order.
+  std::shared_ptr<const ActiveSlamFrame> frame;
+  std::vector<ActiveSlamExport> exports;  ///< in the order they finished
+  std::optional<QString> failure;         ///< stepping failed (the session is unusable)
 };
 
 /// Where the 3D view looks from: orbiting a point, or following the robot.
@@ -56,8 +77,10 @@ struct ActiveSlamWorkerOptions {
   double frame_period_s = 1.0 / 30.0;  ///< at most one frame per this wall-clock time (s)
 };
 
-/// Steps an ActiveSlamSession on the thread it lives on. Create it on the GUI thread, move it
-/// to a QThread, connect QThread::started to Run(); RequestStop() then QThread::quit/wait.
+/// Steps an ActiveSlamSession on a worker thread. Create it on the GUI thread (it keeps that
+/// thread's affinity: OutputReady() reaches GUI-thread receivers queued), call Run() on a
+/// std::thread (whose start and join ThreadSanitizer sees), connect OutputReady() to a slot
+/// that calls TakeOutput(); to end it, RequestStop() then join the thread.
 class ActiveSlamWorker : public QObject {
   Q_OBJECT
 
@@ -80,24 +103,26 @@ class ActiveSlamWorker : public QObject {
   bool has_policy() const { return has_policy_; }
   /// Where the 3D view looks from, used from the next frame on. Any thread.
   void SetView(const ViewerView& view);
+  /// Empties the outbox: the newest frame (with the steps of any frames it replaced), the
+  /// finished exports, a failure. Any thread; the GUI calls it on OutputReady().
+  ActiveSlamWorkerOutput TakeOutput();
 
  public slots:
   /// Steps until stopped; after the session is done it keeps serving exports until stopped.
   void Run();
 
  signals:
-  /// A new frame (emitted on the worker thread; receive it queued).
-  void FrameReady(std::shared_ptr<const asl::app::ActiveSlamFrame> frame);
-  /// An export finished: `error` is empty on success.
-  void Exported(QString folder, QString error);
-  /// Stepping failed with this message (the session is unusable afterwards).
-  void Failed(QString message);
-  /// Run() returned.
-  void Finished();
+  /// The outbox went from empty to holding something (a frame, an export, a failure): call
+  /// TakeOutput(). Emitted on the worker thread, once until the next take;
+  /// receive it queued. It carries nothing: the data crosses threads under the worker's mutex.
+  void OutputReady();
 
  private:
-  void Publish(double steps_per_s);
+  void Publish(double steps_per_s, bool paused);
   void ServeExport();
+  /// Runs `fill` on the outbox under the lock; emits OutputReady() when it was empty before.
+  template <typename Fill>
+  void Post(Fill fill);
 
   std::unique_ptr<ActiveSlamSession> session_;
   ActiveSlamWorkerOptions options_;
@@ -110,11 +135,12 @@ class ActiveSlamWorker : public QObject {
   std::condition_variable wake_;
   std::optional<QString> export_folder_;  ///< guarded by mutex_
   ViewerView view_;                       ///< guarded by mutex_
-  sim::RenderScene scene_;                ///< the 3D view's scene (worker thread)
-  sim::ViewerCamera viewer_;              ///< the 3D view's camera (worker thread)
-  size_t published_steps_ = 0;            ///< steps already sent in frames
+  std::mutex outbox_mutex_;
+  ActiveSlamWorkerOutput outbox_;  ///< guarded by outbox_mutex_
+  bool outbox_notified_ = false;   ///< OutputReady() emitted since the last take; outbox_mutex_
+  sim::RenderScene scene_;         ///< the 3D view's scene (worker thread)
+  sim::ViewerCamera viewer_;       ///< the 3D view's camera (worker thread)
+  size_t published_steps_ = 0;     ///< steps already sent in frames
 };
 
 }  // namespace asl::app
-
-Q_DECLARE_METATYPE(std::shared_ptr<const asl::app::ActiveSlamFrame>)

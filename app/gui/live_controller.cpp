@@ -12,7 +12,6 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QStatusBar>
-#include <QThread>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -89,10 +88,9 @@ LiveController::~LiveController() {
   qApp->removeEventFilter(this);
   // the window and the panels may already be gone (the controller is the window's child):
   // only stop and join the worker
-  if (thread_ != nullptr) {
+  if (thread_.joinable()) {
     worker_->RequestStop();
-    thread_->wait();
-    delete thread_;
+    thread_.join();
   }
 }
 
@@ -286,17 +284,11 @@ bool LiveController::StartSession(const QString& checkpoint) {
   view3d_panel_->Clear();
   worker_->SetView(view);
   ActiveSlamWorker* worker = worker_.get();
-  // the worker keeps GUI-thread affinity; its signals are emitted on the worker thread, so
-  // these connections are queued
-  connect(worker, &ActiveSlamWorker::FrameReady, this, &LiveController::OnFrame);
-  connect(worker, &ActiveSlamWorker::Exported, this, &LiveController::ExportFinished);
-  connect(worker, &ActiveSlamWorker::Failed, this, [this](const QString& message) {
-    prompts_.show_error(window_, QStringLiteral("Active SLAM stopped"), message);
-    emit SessionEnded(message);
-  });
-  thread_ = QThread::create([worker] { worker->Run(); });
-  thread_->setObjectName("active_slam_worker");
-  thread_->start();
+  // the worker keeps GUI-thread affinity; OutputReady() is emitted on the worker thread, so
+  // this connection is queued (explicitly: the notification carries nothing, the outbox does)
+  connect(worker, &ActiveSlamWorker::OutputReady, this, &LiveController::TakeWorkerOutput,
+          Qt::QueuedConnection);
+  thread_ = std::thread([worker] { worker->Run(); });
   fps_clock_.start();
   fps_frames_ = 0;
   frame_timer_.start();
@@ -312,13 +304,12 @@ bool LiveController::StartSession(const QString& checkpoint) {
 }
 
 void LiveController::StopSession() {
-  if (thread_ == nullptr) return;
+  if (!thread_.joinable()) return;
   worker_->RequestStop();
-  thread_->wait();
-  delete thread_;
-  thread_ = nullptr;
-  // deliver what the worker emitted before it stopped (frames, an export) while it still exists
-  QCoreApplication::sendPostedEvents(this);
+  thread_.join();
+  // take what the worker handed out before it stopped (frames, an export) while it still
+  // exists; a notification still queued then finds the outbox empty (or the worker gone)
+  TakeWorkerOutput();
   DrawLatest();
   frame_timer_.stop();
   disconnect(worker_.get(), nullptr, this, nullptr);
@@ -354,6 +345,17 @@ void LiveController::ExportPlots(const QString& folder) const {
   linear_plot_->ExportCsv(dir.filePath("velocity_linear.csv"));
   angular_plot_->ExportPng(dir.filePath("velocity_angular.png"));
   angular_plot_->ExportCsv(dir.filePath("velocity_angular.csv"));
+}
+
+void LiveController::TakeWorkerOutput() {
+  if (worker_ == nullptr) return;  // a notification from a worker already stopped and gone
+  ActiveSlamWorkerOutput output = worker_->TakeOutput();
+  if (output.frame != nullptr) OnFrame(std::move(output.frame));
+  for (const ActiveSlamExport& done : output.exports) emit ExportFinished(done.folder, done.error);
+  if (output.failure) {
+    prompts_.show_error(window_, QStringLiteral("Active SLAM stopped"), *output.failure);
+    emit SessionEnded(*output.failure);
+  }
 }
 
 void LiveController::OnFrame(std::shared_ptr<const ActiveSlamFrame> frame) {
@@ -408,7 +410,7 @@ void LiveController::UpdateProgress() {
 }
 
 void LiveController::UpdateActions() {
-  const bool active = thread_ != nullptr;
+  const bool active = thread_.joinable();
   pause_action_->setEnabled(active);
   stop_action_->setEnabled(active);
   export_map_action_->setEnabled(active);

@@ -6,20 +6,21 @@
 #include <QTimer>
 #include <functional>
 #include <memory>
+#include <thread>
 
 #include "app/core/active_slam_worker.h"
 
 class QAction;
 class QLabel;
 class QProgressBar;
-class QThread;
 class QWidget;
 
 /// @file
 /// The live side of the main window: Run Active SLAM and Teleop on a worker thread, and the
-/// panels they feed (occupancy map, camera and lidar, velocity plots). The worker's frames
-/// arrive by queued signals; the newest is drawn on a ~30 Hz timer, so the GUI thread never
-/// steps the simulator or the network and redraws at most 30 times a second.
+/// panels they feed (occupancy map, camera and lidar, velocity plots). The worker runs on a
+/// std::thread; its frames arrive through its outbox (taken on its queued OutputReady()
+/// notification); the newest is drawn on a ~30 Hz timer, so the GUI thread never steps the
+/// simulator or the network and redraws at most 30 times a second.
 
 namespace asl::app {
 
@@ -70,7 +71,7 @@ class LiveController : public QObject {
   const QString& policy_path() const { return policy_path_; }
   /// Stops the running session and joins its thread (a no-op when none runs).
   void StopSession();
-  bool running() const { return thread_ != nullptr; }
+  bool running() const { return thread_.joinable(); }
   /// Pauses or resumes the running session.
   void SetPaused(bool paused);
   /// The teleop command (m/s, rad/s), as the arrow keys set it.
@@ -91,6 +92,8 @@ class LiveController : public QObject {
   std::shared_ptr<const ActiveSlamFrame> latest_frame() const { return latest_; }
   /// How many frames were drawn (the timer's coalesced redraws).
   int drawn_frames() const { return drawn_frames_; }
+  /// True when the panels show latest_frame() (the timer drew it), or there is none.
+  bool latest_drawn() const { return latest_drawn_; }
 
  signals:
   /// An export requested by ExportMap finished; `error` is empty on success.
@@ -104,6 +107,8 @@ class LiveController : public QObject {
  private:
   void CreateActions();
   void CreatePanels();
+  /// Drains the worker's outbox: the new frame, finished exports, a failure.
+  void TakeWorkerOutput();
   void OnFrame(std::shared_ptr<const ActiveSlamFrame> frame);
   void DrawLatest();
   void UpdateActions();
@@ -129,7 +134,7 @@ class LiveController : public QObject {
   QAction* export_map_action_ = nullptr;
   QAction* export_plots_action_ = nullptr;
   std::unique_ptr<ActiveSlamWorker> worker_;
-  QThread* thread_ = nullptr;
+  std::thread thread_;  ///< runs worker_->Run(); joined by StopSession and the destructor
   std::shared_ptr<const ActiveSlamFrame> latest_;
   bool latest_drawn_ = true;
   QTimer frame_timer_;

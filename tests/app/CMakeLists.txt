@@ -6,10 +6,15 @@ function(asl_add_qt_test name)
   target_compile_definitions(${name} PRIVATE ASL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   asl_set_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
+  # instrumented builds (ASL_SANITIZE, scripts/sanitize.sh) run these 5-20x slower
+  set(timeout 120)
+  if(ASL_SANITIZE)
+    set(timeout 900)
+  endif()
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
-    TIMEOUT 120
+    TIMEOUT ${timeout}
     LABELS app)
 endfunction()
 
@@ -21,7 +26,9 @@ if(TARGET asl::app_core)
   asl_add_qt_test(train_test)
   # five tiny training runs (seconds each; a loaded machine needs more than the default)
   asl_add_qt_test(train_actions_test)
-  set_tests_properties(train_actions_test PROPERTIES TIMEOUT 300)
+  if(NOT ASL_SANITIZE)
+    set_tests_properties(train_actions_test PROPERTIES TIMEOUT 300)
+  endif()
 endif()
 
 # app/core (no Qt): the Active SLAM session and map scoring, as GoogleTest.

@@ -13,6 +13,8 @@
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "app/gui/camera_panel.h"
 #include "app/gui/live_controller.h"
 #include "app/gui/main_window.h"
@@ -44,6 +46,11 @@ class LiveSessionTest : public QObject {
  private:
   /// Processes events until the newest frame reached `time_s` of simulated time.
   bool WaitForSimTime(double time_s);
+  /// Processes events until the newest frame is the worker's pause frame and is drawn.
+  bool WaitForPauseAcknowledged();
+  /// Exports the map into `name` (a folder in the test's temporary folder) and returns the
+  /// metrics.json written (null on failure).
+  nlohmann::json ExportMetrics(const QString& name);
 
   std::unique_ptr<QTemporaryDir> folder_;
   FakePrompts::Record record_;
@@ -90,14 +97,37 @@ bool LiveSessionTest::WaitForSimTime(double time_s) {
   return false;
 }
 
+bool LiveSessionTest::WaitForPauseAcknowledged() {
+  QElapsedTimer waited;
+  waited.start();
+  while (waited.elapsed() < 90000) {
+    if (live_->latest_frame() != nullptr && live_->latest_frame()->paused &&
+        live_->latest_drawn()) {
+      return true;
+    }
+    QTest::qWait(20);
+  }
+  return false;
+}
+
+nlohmann::json LiveSessionTest::ExportMetrics(const QString& name) {
+  const QString out = folder_->filePath(name);
+  QSignalSpy exported(live_, &LiveController::ExportFinished);
+  live_->ExportMap(out);
+  if (!exported.wait(60000) || !exported.at(0).at(1).toString().isEmpty()) return nullptr;
+  std::ifstream in(std::filesystem::path(out.toStdString()) / "metrics.json");
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
 void LiveSessionTest::teleopFeedsPanelsAndExportedMapLoadsBack() {
   QVERIFY(live_->StartSession(QString()));
   QVERIFY(live_->running());
   live_->SetTeleopCommand(0.2, 0.3);
   QVERIFY(WaitForSimTime(5.0));
   live_->SetPaused(true);
-  // the worker publishes a frame when it pauses; wait until two timer ticks drew it
-  QTest::qWait(300);
+  // a step in flight when Pause is asked for finishes first; the worker then publishes a frame
+  // marked paused and takes no step after it: wait for that frame and for the timer to draw it
+  QVERIFY(WaitForPauseAcknowledged());
   const std::shared_ptr<const ActiveSlamFrame> frame = live_->latest_frame();
   QVERIFY(frame != nullptr);
   QVERIFY(frame->time_s >= 5.0);
@@ -223,15 +253,30 @@ void LiveSessionTest::arrowKeysDriveTheRobot() {
 }
 
 void LiveSessionTest::pauseHoldsSimulatedTime() {
+  // the contract: once the worker acknowledged the pause (its frame marked paused), simulated
+  // time does not advance at all (no tolerance) until Resume; a step in flight when Pause was
+  // asked for may still finish before the acknowledgement
   QVERIFY(live_->StartSession(QString()));
   QVERIFY(WaitForSimTime(1.0));
   live_->SetPaused(true);
-  QTest::qWait(300);
-  const double paused_at_s = live_->latest_frame()->time_s;
-  QTest::qWait(500);
-  QCOMPARE(live_->latest_frame()->time_s, paused_at_s);
+  QVERIFY(WaitForPauseAcknowledged());
+  const std::shared_ptr<const ActiveSlamFrame> paused = live_->latest_frame();
+  const size_t plotted = live_->linear_velocity_plot()->series().at(0).points.size();
+  QCOMPARE(static_cast<int>(plotted), paused->step_count);
+  // exports are served by the worker loop while it holds: each one is a round trip through it,
+  // and the session it writes has exactly the paused frame's steps and time
+  for (const QString& name : {QStringLiteral("paused_1"), QStringLiteral("paused_2")}) {
+    QTest::qWait(250);
+    const nlohmann::json metrics = ExportMetrics(name);
+    QVERIFY2(metrics.is_object(), qPrintable(name));
+    QCOMPARE(metrics.at("steps").get<int>(), paused->step_count);
+    QCOMPARE(metrics.at("simulated_s").get<double>(), paused->time_s);
+  }
+  QVERIFY(live_->latest_frame() == paused);  // no frame after the pause frame
+  QCOMPARE(live_->linear_velocity_plot()->series().at(0).points.size(), plotted);
   live_->SetPaused(false);
-  QVERIFY(WaitForSimTime(paused_at_s + 1.0));
+  QVERIFY(WaitForSimTime(paused->time_s + 1.0));
+  QVERIFY(!live_->latest_frame()->paused);
 }
 
 void LiveSessionTest::closingTheWindowStopsAndJoinsTheWorker() {
