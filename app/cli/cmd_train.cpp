@@ -126,23 +126,13 @@ int RunTraining(Arguments& arguments, bool finetune) {
       arguments.String("--from", "the source checkpoint, e.g. runs/simple/checkpoint.ckpt");
     }
     if (from) {
-      // the fine-tuned network and its observations are those of the source
-      const rl::Checkpoint source = rl::LoadCheckpoint(*from);
+      // the network, observations and env of the source (unless resuming: the run's own);
+      // the env flags below still override the env
       if (!have_run) {
-        run.trainer.network = source.options.network;
-        run.trainer.observation = source.options.observation;
-        // the env as the source was trained (drive model, control period, reward, noise) when
-        // its run.json sits beside the checkpoint; the env flags below still override it
-        const std::filesystem::path source_dir = std::filesystem::path(*from).parent_path();
-        if (std::filesystem::exists(source_dir / rl::ExplorationRun::kFileName)) {
-          run.env = rl::LoadExplorationRun(source_dir).env;
-        }
-        run.env.use_depth = source.env_channels == 4;
-        run.env.include_state = source.input.state_size > 0;
-        run.env.camera.width = source.input.width;
-        run.env.camera.height = source.input.height;
+        rl::PrepareFineTune(*from, run);
+      } else {
+        run.trainer.transfer.source_checkpoint = *from;
       }
-      run.trainer.transfer.source_checkpoint = *from;
     }
     run.trainer.transfer.freeze_trunk_updates = static_cast<int>(
         arguments.Integer("--freeze-trunk", run.trainer.transfer.freeze_trunk_updates));

@@ -421,21 +421,9 @@ bool TrainController::StartFineTune(const FineTuneChoice& choice) {
           "Fine-tune needs a source checkpoint: train a policy on another world "
           "first, or choose a .ckpt file");
     }
-    // as `asl finetune`: the network and observations of the source, its env (run.json beside
-    // the checkpoint) when there is one, and the source's tensors copied by the trainer
-    const std::filesystem::path from = choice.source_checkpoint.toStdString();
-    const rl::Checkpoint source = rl::LoadCheckpoint(from);
-    run.trainer.network = source.options.network;
-    run.trainer.observation = source.options.observation;
-    const std::filesystem::path source_dir = from.parent_path();
-    if (std::filesystem::exists(source_dir / rl::ExplorationRun::kFileName)) {
-      run.env = rl::LoadExplorationRun(source_dir).env;
-    }
-    run.env.use_depth = source.env_channels == 4;
-    run.env.include_state = source.input.state_size > 0;
-    run.env.camera.width = source.input.width;
-    run.env.camera.height = source.input.height;
-    run.trainer.transfer.source_checkpoint = from.string();
+    // as `asl finetune`: the network, observations and env of the source; the trainer copies
+    // its tensors
+    rl::PrepareFineTune(choice.source_checkpoint.toStdString(), run);
   } catch (const std::exception& error) {
     prompts_.show_error(window_, QStringLiteral("Fine-tune"), QString::fromUtf8(error.what()));
     return false;

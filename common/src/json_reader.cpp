@@ -63,9 +63,9 @@ JsonArray JsonValue::AsArray() const { return JsonArray(*value_, source_, path_)
 
 std::vector<double> JsonValue::AsNumbers(int count) const {
   if (!value_->is_array()) {
-    Fail(count >= 0 ? "must be an array of " + std::to_string(count) + " numbers, got " +
-                          TypeName(*value_)
-                    : "must be an array of numbers, got " + TypeName(*value_));
+    Fail(count >= 0
+             ? "must be an array of " + std::to_string(count) + " numbers, got " + TypeName(*value_)
+             : "must be an array of numbers, got " + TypeName(*value_));
   }
   if (count >= 0 && value_->size() != static_cast<size_t>(count)) {
     Fail("must have exactly " + std::to_string(count) + " numbers, got " +

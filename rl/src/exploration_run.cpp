@@ -3,6 +3,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/json_reader.h"
+#include "rl/checkpoint.h"
 
 namespace asl::rl {
 
@@ -113,6 +114,21 @@ ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,
   options.camera.width = spec.width;
   options.camera.height = spec.height;
   return options;
+}
+
+void PrepareFineTune(const std::filesystem::path& source_checkpoint, ExplorationRun& run) {
+  const Checkpoint source = LoadCheckpoint(source_checkpoint);
+  run.trainer.network = source.options.network;
+  run.trainer.observation = source.options.observation;
+  const std::filesystem::path source_dir = source_checkpoint.parent_path();
+  if (std::filesystem::exists(source_dir / ExplorationRun::kFileName)) {
+    run.env = LoadExplorationRun(source_dir).env;
+  }
+  run.env.use_depth = source.env_channels == 4;
+  run.env.include_state = source.input.state_size > 0;
+  run.env.camera.width = source.input.width;
+  run.env.camera.height = source.input.height;
+  run.trainer.transfer.source_checkpoint = source_checkpoint.string();
 }
 
 }  // namespace asl::rl

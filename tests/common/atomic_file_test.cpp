@@ -1,9 +1,9 @@
 #include "common/atomic_file.h"
 
+#include <filesystem>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <filesystem>
 
 #include "common/error.h"
 
