@@ -145,8 +145,13 @@ void PlotWidget::Paint() {
     painter.setPen(QPen(grid, 0.5));
     painter.drawLine(QPointF(p.x(), area.top()), QPointF(p.x(), area.bottom()));
     painter.setPen(palette().text().color());
-    painter.drawText(QRectF(p.x() - 40, area.bottom() + 1, 80, line), Qt::AlignHCenter,
-                     QString::number(x, 'g', 4));
+    // centred under its grid line, but kept inside the widget (the last one at the right edge)
+    const QString label = QString::number(x, 'g', 4);
+    const double label_width = metrics.horizontalAdvance(label) + 2.0;
+    const double label_left =
+        std::clamp(p.x() - label_width / 2.0, 0.0, std::max(0.0, width() - label_width - 1.0));
+    painter.drawText(QRectF(label_left, area.bottom() + 1, label_width, line), Qt::AlignHCenter,
+                     label);
   }
   const double y_step = NiceStep(y1 - y0, 4);
   for (double y = std::ceil(y0 / y_step) * y_step; y <= y1 + 1e-9; y += y_step) {
@@ -175,14 +180,21 @@ void PlotWidget::Paint() {
     painter.drawPath(path);
   }
   painter.setClipping(false);
+  // legend entries left to right, wrapping onto a new row when the next would not fit
   double legend_x = area.left() + 6;
+  double legend_top = area.top();
   for (const PlotSeries& s : series_) {
+    const double entry_width = 30 + metrics.horizontalAdvance(s.name);
+    if (legend_x > area.left() + 6 && legend_x + entry_width - 12 > area.right()) {
+      legend_x = area.left() + 6;
+      legend_top += line;
+    }
     painter.setPen(QPen(s.color, 2));
-    painter.drawLine(QPointF(legend_x, area.top() + line / 2.0 + 2),
-                     QPointF(legend_x + 14, area.top() + line / 2.0 + 2));
+    painter.drawLine(QPointF(legend_x, legend_top + line / 2.0 + 2),
+                     QPointF(legend_x + 14, legend_top + line / 2.0 + 2));
     painter.setPen(palette().text().color());
-    painter.drawText(QPointF(legend_x + 18, area.top() + line), s.name);
-    legend_x += 30 + metrics.horizontalAdvance(s.name);
+    painter.drawText(QPointF(legend_x + 18, legend_top + line), s.name);
+    legend_x += entry_width;
   }
 }
 
