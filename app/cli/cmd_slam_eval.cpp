@@ -20,8 +20,12 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
       int(args.Integer("--proposal-samples", options.slam.proposal_samples));
   options.slam.matcher.refine_iterations =
       int(args.Integer("--refine", options.slam.matcher.refine_iterations));
+  const double astep_rad = args.Number("--astep", options.slam.matcher.astep_rad);
+  const double motion_scale = args.Number("--motion-scale", 1.0);
   const long long free_check =
       args.Integer("--free-check", options.slam.matcher.require_free_in_front ? 1 : 0);
+  const long long trace_free =
+      args.Integer("--trace-free", options.slam.particle_maps_trace_free_space ? 1 : 0);
   if (auto out = args.Optional("--out")) options.out_dir = *out;
   if (auto noisy = args.Optional("--write-noisy-log")) options.noisy_log_path = *noisy;
   options.map_name = args.String("--map-name", "map", "stem of the map files in --out");
@@ -34,6 +38,16 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
   asl::ThrowUnless(free_check == 0 || free_check == 1,
                    "asl slam-eval: --free-check must be 0 or 1");
   options.slam.matcher.require_free_in_front = free_check == 1;
+  asl::ThrowUnless(trace_free == 0 || trace_free == 1,
+                   "asl slam-eval: --trace-free must be 0 or 1");
+  options.slam.particle_maps_trace_free_space = trace_free == 1;
+  asl::ThrowUnless(astep_rad > 0 && astep_rad < 1, "asl slam-eval: --astep must be in (0, 1) rad");
+  options.slam.matcher.astep_rad = astep_rad;
+  asl::ThrowUnless(motion_scale >= 0, "asl slam-eval: --motion-scale must be >= 0");
+  options.slam.motion.srr *= motion_scale;
+  options.slam.motion.srt *= motion_scale;
+  options.slam.motion.str *= motion_scale;
+  options.slam.motion.stt *= motion_scale;
   options.seed = uint64_t(seed);
   options.slam.particles = int(particles);
   options.max_scans = int(max_scans);
@@ -50,6 +64,8 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
                          {"particles", particles},
                          {"proposal_samples", options.slam.proposal_samples},
                          {"refine_iterations", options.slam.matcher.refine_iterations},
+                         {"astep_rad", options.slam.matcher.astep_rad},
+                         {"motion_scale", motion_scale},
                          {"free_check", options.slam.matcher.require_free_in_front},
                          {"scans", r.scans},
                          {"processed_scans", r.processed_scans},
@@ -67,6 +83,8 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
                          {"processing_cpu_s", r.processing_cpu_s},
                          {"realtime_factor_cpu", r.realtime_factor_cpu},
                          {"peak_rss_mb", r.peak_rss_mb},
+                         {"peak_rss_growth_mb", r.peak_rss_growth_mb},
+                         {"trace_free", options.slam.particle_maps_trace_free_space},
                          {"peak_map_mb", r.peak_map_mb},
                          {"files", r.files_written}});
   } else {
@@ -75,8 +93,10 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
     std::printf("ATE RMSE  slam %.3f m   odometry %.3f m\n", r.ate_rmse_m, r.odom_ate_rmse_m);
     std::printf("RPE 1 m   slam %.3f m   odometry %.3f m\n", r.rpe_1m_m, r.odom_rpe_1m_m);
     std::printf("RPE 5 m   slam %.3f m   odometry %.3f m\n", r.rpe_5m_m, r.odom_rpe_5m_m);
-    std::printf("%.2f ms/scan, %.1fx real time, peak RSS %.1f MiB (maps %.1f MiB)\n", r.ms_per_scan,
-                r.realtime_factor, r.peak_rss_mb, r.peak_map_mb);
+    std::printf(
+        "%.2f ms/scan, %.1fx real time, peak RSS %.1f MiB (+%.1f MiB during the run, maps "
+        "%.1f MiB)\n",
+        r.ms_per_scan, r.realtime_factor, r.peak_rss_mb, r.peak_rss_growth_mb, r.peak_map_mb);
     for (const std::string& file : r.files_written) std::printf("wrote %s\n", file.c_str());
   }
   return 0;
@@ -88,12 +108,17 @@ const bool registered = asl::cli::RegisterCommand({
     .usage =
         "asl slam-eval --log L [--noise default|none|strong] [--seed S] [--particles N]\n"
         "              [--max-scans N] [--proposal-samples K] [--refine R] [--free-check 0|1]\n"
-        "              [--out DIR] [--map-name NAME] [--write-noisy-log F] [--json]\n"
+        "              [--trace-free 0|1] [--astep RAD] [--motion-scale S] [--out DIR]\n"
+        "              [--map-name NAME] [--write-noisy-log F] [--json]\n"
         "  The log's scan poses are the reference; odometry is made from their increments\n"
         "  with seeded noise (docs/slam.md). Prints ATE/RPE of SLAM and odometry, ms per\n"
         "  scan, real-time factor and peak memory; --out writes <name>.pgm/.yaml/.png and\n"
         "  <name>_trajectory.csv. --free-check 1 makes the matcher require the cell in front\n"
-        "  of a matched cell to be free (the paper's rule; off by default, as openslam_gmapping).",
+        "  of a matched cell to be free (the paper's rule; off by default, as openslam_gmapping).\n"
+        "  --trace-free 0 keeps only beam endpoints in each particle's map, as slam_gmapping\n"
+        "  does (the map files are then drawn along the best trajectory); 1 (default) also\n"
+        "  traces free space along every beam. --astep sets the matcher's first rotation step\n"
+        "  (rad); --motion-scale multiplies the filter's srr/srt/str/stt.",
     .run = RunSlamEvalCommand,
 });
 

@@ -149,24 +149,54 @@ bool GMapping::AddScan(const LaserScan& scan) {
   return due;
 }
 
-void GMapping::RegisterScan(Particle& particle, const LaserScan& scan) const {
-  const Pose2 X_WL = Compose(particle.X_WR, options_.X_RL);
+namespace {
+
+// Registers a scan taken at robot pose X_WR: beams at or beyond the scan's range_max (no
+// return) or max_range are dropped; beams longer than max_urange clear space up to it but mark
+// no wall. With trace_free_space false only the endpoint cells of the wall beams get a hit.
+void RegisterScanInGrid(OccupancyGrid& grid, const Pose2& X_WR, const LaserScan& scan,
+                        const GMappingOptions& options, bool trace_free_space) {
+  const Pose2 X_WL = Compose(X_WR, options.X_RL);
   const Eigen::Vector2d from(X_WL.x, X_WL.y);
   const double c = std::cos(X_WL.theta), s = std::sin(X_WL.theta);
   for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
     double r = scan.ranges_m[i];
     if (!std::isfinite(r) || r <= scan.range_min_m || r >= scan.range_max_m ||
-        r > options_.max_range_m) {
+        r > options.max_range_m) {
       continue;
     }
-    // beams longer than maxUrange clear space up to it but mark no wall
-    const bool hit = r < options_.max_urange_m;
-    r = std::min(r, options_.max_urange_m);
+    const bool hit = r < options.max_urange_m;
+    if (!hit && !trace_free_space) continue;
+    r = std::min(r, options.max_urange_m);
     const double angle = scan.angle_min_rad + double(i) * scan.angle_increment_rad;
     const double ca = std::cos(angle), sa = std::sin(angle);
     const Eigen::Vector2d to(X_WL.x + r * (c * ca - s * sa), X_WL.y + r * (s * ca + c * sa));
-    particle.map.IntegrateBeam(from, to, hit);
+    if (trace_free_space) {
+      grid.IntegrateBeam(from, to, hit);
+    } else {
+      const Eigen::Vector2i cell = grid.WorldToCell(to.x(), to.y());
+      grid.AddHit(cell.x(), cell.y(), to);
+    }
   }
+}
+
+}  // namespace
+
+void GMapping::RegisterScan(Particle& particle, const LaserScan& scan) const {
+  RegisterScanInGrid(particle.map, particle.X_WR, scan, options_,
+                     options_.particle_maps_trace_free_space);
+}
+
+OccupancyGrid RenderMap(const std::vector<LaserScan>& scans, const std::vector<Pose2>& X_WR,
+                        const GMappingOptions& options) {
+  ThrowUnless(scans.size() == X_WR.size(), "RenderMap: " + std::to_string(scans.size()) +
+                                               " scans but " + std::to_string(X_WR.size()) +
+                                               " poses; pass one pose per scan");
+  OccupancyGrid grid(options.delta_m);
+  for (size_t i = 0; i < scans.size(); ++i) {
+    RegisterScanInGrid(grid, X_WR[i], scans[i], options, true);
+  }
+  return grid;
 }
 
 void GMapping::SampleAroundMode(Particle& particle, const PreparedScan& prepared,

@@ -64,17 +64,27 @@ double ThreadCpuSeconds() {
 
 }  // namespace
 
-double PeakResidentMegabytes() {
+namespace {
+
+// A "Vm...:" line of /proc/self/status in MiB; 0 if unknown.
+double StatusMegabytes(const std::string& key) {
   std::ifstream status("/proc/self/status");
   std::string line;
   while (std::getline(status, line)) {
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+    if (line.rfind(key, 0) == 0) return std::stod(line.substr(key.size())) / 1024.0;
   }
   return 0.0;
 }
 
+}  // namespace
+
+double PeakResidentMegabytes() { return StatusMegabytes("VmHWM:"); }
+
+double ResidentMegabytes() { return StatusMegabytes("VmRSS:"); }
+
 SlamEvalResult RunSlamEval(const SlamEvalOptions& options) {
   ThrowUnless(options.max_scans >= 0, "slam-eval: max_scans must be >= 0");
+  const double rss_at_start_mb = ResidentMegabytes();
   CarmenLog log =
       ReadCarmenLog(options.log_path, {.flaser_range_max_m = options.no_return_range_m});
   const std::string source = options.log_path.string();
@@ -161,11 +171,19 @@ SlamEvalResult RunSlamEval(const SlamEvalOptions& options) {
   result.peak_map_mb = peak_map_bytes / (1024.0 * 1024.0);
   result.best_map_mb = double(filter.BestMap().PatchBytes()) / (1024.0 * 1024.0);
   result.peak_rss_mb = PeakResidentMegabytes();
+  result.peak_rss_growth_mb = result.peak_rss_mb - rss_at_start_mb;
 
   // map files: PGM+YAML, PNG (SLAM red, reference aligned onto it in blue), trajectory CSV
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
-    const MapSnapshot snapshot = filter.Snapshot();
+    MapSnapshot snapshot = filter.Snapshot();
+    if (!slam.particle_maps_trace_free_space) {
+      // the particles' maps hold only endpoints: draw the map along the best trajectory
+      std::vector<LaserScan> scans;
+      scans.reserve(log.scans.size());
+      for (const CarmenScan& scan : log.scans) scans.push_back(scan.scan);
+      snapshot = RenderMap(scans, result.estimate, slam).Snapshot();
+    }
     const TrinaryMap map = ToTrinaryMap(snapshot);
     const std::filesystem::path stem = options.out_dir / options.map_name;
     WritePgmYaml(map, stem);

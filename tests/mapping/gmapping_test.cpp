@@ -99,6 +99,73 @@ TEST(GMappingTest, ImprovedProposalSamplingAlsoMapsTheRoom) {
   EXPECT_GT(run.odom_ate_m, 3.0 * run.ate_m);
 }
 
+// The scans of the room loop and their noisy odometry, as RunRoom feeds them.
+struct RoomInput {
+  std::vector<LaserScan> scans;
+  std::vector<Pose2> odometry;
+};
+
+RoomInput MakeRoomInput(OdometryNoise noise, uint64_t seed) {
+  const std::vector<testing::Segment> room = testing::MakeRoom();
+  const std::vector<Pose2> truth = RoomLoop();
+  RoomInput input;
+  input.odometry = MakeNoisyOdometry(truth, noise, seed);
+  for (size_t i = 0; i < truth.size(); ++i) input.scans.push_back(testing::Raycast(room, truth[i]));
+  return input;
+}
+
+TEST(GMappingTest, RenderMapRedrawsTheBestParticlesMap) {
+  // every scan processed, free space traced: the best particle's map is exactly the scans
+  // registered along its trajectory
+  const RoomInput input = MakeRoomInput(OdometryNoise::kDefault, 6);
+  GMappingOptions options = EveryScan();
+  options.seed = 6;
+  GMapping slam(options);
+  for (size_t i = 0; i < input.scans.size(); ++i) {
+    slam.ProcessScan(input.scans[i], {.time_s = 0.0, .X_OR = input.odometry[i]});
+  }
+  const MapSnapshot filtered = slam.Snapshot();
+  const MapSnapshot rendered = RenderMap(input.scans, slam.BestTrajectory(), options).Snapshot();
+  EXPECT_EQ(rendered.width, filtered.width);
+  EXPECT_EQ(rendered.height, filtered.height);
+  EXPECT_EQ(rendered.origin_m, filtered.origin_m);
+  EXPECT_EQ(rendered.occupancy, filtered.occupancy);
+  EXPECT_THAT([&] { RenderMap(input.scans, {Pose2{}}, options); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("one pose per scan")));
+}
+
+TEST(GMappingTest, EndpointOnlyParticleMapsHoldOnlyHitsAndStillMapTheRoom) {
+  GMappingOptions options = EveryScan();
+  options.particle_maps_trace_free_space = false;
+  const RoomRun run = RunRoom(options, OdometryNoise::kDefault, 11);
+  // less accurate than with free space traced (< 0.05 m under strong noise), still well below
+  // odometry alone
+  EXPECT_LT(run.ate_m, 0.08);
+  EXPECT_LT(run.ate_m, 0.8 * run.odom_ate_m);
+  // no free cells: every known cell was hit by every beam that reached it
+  int known = 0;
+  for (float p : run.snapshot.occupancy) {
+    if (p < 0.0f) continue;
+    ++known;
+    EXPECT_EQ(p, 1.0f);
+  }
+  // drawn along the trajectory, the same run has the room's free interior: the particles'
+  // maps held only the walls, a small part of the ~32,000 cells of the room
+  const RoomInput input = MakeRoomInput(OdometryNoise::kDefault, 11);
+  const MapSnapshot full = RenderMap(input.scans, run.snapshot.trajectory, options).Snapshot();
+  int full_known = 0, full_free = 0;
+  for (float p : full.occupancy) {
+    full_known += p >= 0.0f;
+    full_free += p == 0.0f;
+  }
+  EXPECT_GT(known, 900);  // 47 m of walls at 0.05 m
+  EXPECT_LT(known, full_known / 5);
+  EXPECT_GT(full_free, 25000);
+  const int col = int((5.0 - full.origin_m.x()) / full.resolution_m);
+  const int row = int((3.5 - full.origin_m.y()) / full.resolution_m);
+  EXPECT_EQ(full.occupancy[size_t(row) * full.width + col], 0.0f);  // the room's middle
+}
+
 TEST(GMappingTest, OneSeedReproducesARun) {
   const RoomRun a = RunRoom(EveryScan(), OdometryNoise::kDefault, 5);
   const RoomRun b = RunRoom(EveryScan(), OdometryNoise::kDefault, 5);

@@ -36,6 +36,12 @@ struct GMappingOptions {
   double max_range_m = 80.0;        ///< maxRange: longer readings are dropped (m)
   double max_urange_m = 80.0;       ///< maxUrange: readings are used up to this range (m)
   Pose2 X_RL;                       ///< laser pose in the robot frame (m, m, rad)
+  /// What a processed scan writes into each particle's own map (the one it matches against).
+  /// true: every cell a beam passes gets a visit and the endpoint cell a hit, so a cell is
+  /// occupied while hits/visits > 0.1. false: only the endpoint cells get a hit, so every cell
+  /// ever hit stays occupied; this is what slam_gmapping does (setgenerateMap(false)), which
+  /// draws its published map separately along the best trajectory (see RenderMap()).
+  bool particle_maps_trace_free_space = true;
   /// Improved proposal with K samples around the scan-matched mode (Gaussian fit, paper §IV);
   /// 0 keeps GMapping's own behaviour (the particle moves to the mode).
   int proposal_samples = 0;
@@ -81,6 +87,8 @@ class GMapping {
   std::vector<double> Weights() const;
 
   /// A snapshot of the best map, trajectory and particles, built now on the calling thread.
+  /// With `particle_maps_trace_free_space` false the map holds only beam endpoints (no free
+  /// cells); RenderMap() draws the full map along the trajectory.
   MapSnapshot Snapshot() const;
   /// The last snapshot published every `snapshot_every` processed scans; thread-safe (the lock
   /// only guards the pointer), null before the first one.
@@ -120,5 +128,11 @@ class GMapping {
   mutable std::mutex snapshot_mutex_;
   std::shared_ptr<const MapSnapshot> latest_snapshot_;
 };
+
+/// Draws a map from scratch with free space traced: scan i registered at robot pose X_WR[i]
+/// with the range limits, laser pose and resolution of `options` (the map slam_gmapping
+/// publishes, drawn along the best trajectory). @throws InputError when the sizes differ.
+OccupancyGrid RenderMap(const std::vector<LaserScan>& scans, const std::vector<Pose2>& X_WR,
+                        const GMappingOptions& options);
 
 }  // namespace asl::mapping

@@ -70,11 +70,14 @@ struct SlamEvalResult {
   double processing_cpu_s = 0.0;
   double realtime_factor_cpu = 0.0;  ///< log_duration_s / processing_cpu_s
   double peak_rss_mb = 0.0;          ///< peak resident memory of the process (MiB)
-  double peak_map_mb = 0.0;          ///< peak distinct map patch memory of all particles (MiB)
-  double best_map_mb = 0.0;          ///< patch memory of the best particle's final map alone (MiB)
-  std::vector<Pose2> reference;      ///< per scan
-  std::vector<Pose2> odometry;       ///< per scan, noisy
-  std::vector<Pose2> estimate;       ///< per scan, best particle at the end
+  /// peak_rss_mb minus the resident memory when the evaluation started (MiB): what the log,
+  /// the filter and its maps add, without the program's own code and libraries
+  double peak_rss_growth_mb = 0.0;
+  double peak_map_mb = 0.0;      ///< peak distinct map patch memory of all particles (MiB)
+  double best_map_mb = 0.0;      ///< patch memory of the best particle's final map alone (MiB)
+  std::vector<Pose2> reference;  ///< per scan
+  std::vector<Pose2> odometry;   ///< per scan, noisy
+  std::vector<Pose2> estimate;   ///< per scan, best particle at the end
   std::vector<std::string> files_written;
 };
 
@@ -83,5 +86,7 @@ SlamEvalResult RunSlamEval(const SlamEvalOptions& options);
 
 /// Peak resident set size of this process (MiB), from /proc/self/status; 0 if unknown.
 double PeakResidentMegabytes();
+/// Current resident set size of this process (MiB), from /proc/self/status; 0 if unknown.
+double ResidentMegabytes();
 
 }  // namespace asl::mapping
