@@ -1,15 +1,12 @@
 #include "rl/d3qn_trainer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <fstream>
 #include <limits>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 #include "common/assert.h"
 #include "common/atomic_file.h"
@@ -99,14 +96,8 @@ struct D3qnTrainer::Impl {
   int64_t live_steps = 0;
   int64_t live_episodes = 0;
 
-  // control
-  mutable std::mutex control_mutex;
-  std::condition_variable control_cv;
-  bool pause_requested = false;
-  std::atomic<bool> stop_requested{false};
-  std::thread thread;
-  RunSummary thread_summary;
-  std::exception_ptr thread_error;
+  // start / pause / stop, and the thread of Start()
+  internal::RunControl control;
 
   std::ofstream episodes_csv, updates_csv;
 
@@ -193,14 +184,6 @@ struct D3qnTrainer::Impl {
     asl::rl::SaveCheckpoint(RunPath(Trainer::kCheckpointFile), MakeCheckpoint());
   }
 
-  // Waits while paused; returns true when a stop was requested.
-  bool CheckControl() {
-    if (stop_requested.load()) return true;
-    std::unique_lock lock(control_mutex);
-    control_cv.wait(lock, [&] { return !pause_requested || stop_requested.load(); });
-    return stop_requested.load();
-  }
-
   double Epsilon(int64_t steps) const {
     const D3qnOptions& d = options.d3qn;
     const double decay_steps = d.epsilon_decay_fraction * double(options.total_steps);
@@ -281,7 +264,7 @@ RunSummary D3qnTrainer::Impl::Run() {
       start = progress;
     }
     if (start.env_steps >= options.total_steps) break;
-    if (CheckControl()) {
+    if (control.CheckControl()) {
       summary.stopped = true;
       break;
     }
@@ -299,7 +282,7 @@ RunSummary D3qnTrainer::Impl::Run() {
     double epsilon = Epsilon(start.env_steps);
     while (chunk_steps < d.steps_per_update &&
            start.env_steps + chunk_steps < options.total_steps) {
-      if (CheckControl()) {
+      if (control.CheckControl()) {
         summary.stopped = true;
         break;
       }
@@ -562,20 +545,7 @@ D3qnTrainer::D3qnTrainer(const TrainerOptions& options_in, EnvFactory make_env,
   im.flops_per_sample = static_cast<double>(im.agent->Describe().flops);
   if (resume_from) {
     const std::string source = checkpoint_path.string();
-    if (!(resume_from->input == im.input)) {
-      throw InputError(source + ": the checkpoint was trained on " +
-                       std::to_string(resume_from->input.channels) + "x" +
-                       std::to_string(resume_from->input.height) + "x" +
-                       std::to_string(resume_from->input.width) + " images with " +
-                       std::to_string(resume_from->input.state_size) +
-                       " state values, these envs give " + std::to_string(im.input.channels) + "x" +
-                       std::to_string(im.input.height) + "x" + std::to_string(im.input.width) +
-                       " with " + std::to_string(im.input.state_size) +
-                       " (resume with the same world and observation options)");
-    }
-    ThrowUnless(resume_from->env_rngs.size() == static_cast<size_t>(o.num_envs),
-                source + ": rng.envs: has " + std::to_string(resume_from->env_rngs.size()) +
-                    " generators for " + std::to_string(o.num_envs) + " envs");
+    internal::CheckResumeMatches(*resume_from, im.input, o.num_envs, source);
     im.agent->ImportTensors(resume_from->tensors, source);
     internal::RngFromText(im.rng, resume_from->trainer_rng, source);
     for (int n = 0; n < o.num_envs; ++n) {
@@ -593,66 +563,25 @@ D3qnTrainer::D3qnTrainer(const TrainerOptions& options_in, EnvFactory make_env,
   im.OpenCsvs(im.resumed);
 }
 
-D3qnTrainer::~D3qnTrainer() {
-  if (impl_->thread.joinable()) {
-    RequestStop();
-    impl_->thread.join();
-  }
-}
+D3qnTrainer::~D3qnTrainer() { impl_->control.Shutdown(); }
 
 RunSummary D3qnTrainer::Run() { return impl_->Run(); }
 
 void D3qnTrainer::Start() {
-  ASL_DEMAND(!impl_->thread.joinable());
-  impl_->thread = std::thread([this] {
-    try {
-      impl_->thread_summary = impl_->Run();
-    } catch (...) {
-      impl_->thread_error = std::current_exception();
-    }
-  });
+  impl_->control.Start([this] { return impl_->Run(); });
 }
 
-RunSummary D3qnTrainer::Wait() {
-  if (impl_->thread.joinable()) impl_->thread.join();
-  if (impl_->thread_error) {
-    std::exception_ptr error = impl_->thread_error;
-    impl_->thread_error = nullptr;
-    std::rethrow_exception(error);
-  }
-  return impl_->thread_summary;
-}
+RunSummary D3qnTrainer::Wait() { return impl_->control.Wait(); }
 
 RunSummary D3qnTrainer::Stop() {
   RequestStop();
   return Wait();
 }
 
-void D3qnTrainer::Pause() {
-  std::lock_guard lock(impl_->control_mutex);
-  impl_->pause_requested = true;
-}
-
-void D3qnTrainer::Continue() {
-  {
-    std::lock_guard lock(impl_->control_mutex);
-    impl_->pause_requested = false;
-  }
-  impl_->control_cv.notify_all();
-}
-
-void D3qnTrainer::RequestStop() {
-  {
-    std::lock_guard lock(impl_->control_mutex);
-    impl_->stop_requested = true;
-  }
-  impl_->control_cv.notify_all();
-}
-
-bool D3qnTrainer::paused() const {
-  std::lock_guard lock(impl_->control_mutex);
-  return impl_->pause_requested;
-}
+void D3qnTrainer::Pause() { impl_->control.Pause(); }
+void D3qnTrainer::Continue() { impl_->control.Continue(); }
+void D3qnTrainer::RequestStop() { impl_->control.RequestStop(); }
+bool D3qnTrainer::paused() const { return impl_->control.paused(); }
 
 TrainingProgress D3qnTrainer::progress() const {
   std::lock_guard lock(impl_->progress_mutex);
@@ -667,7 +596,7 @@ bool D3qnTrainer::resumed() const { return impl_->resumed; }
 int64_t D3qnTrainer::replay_size() const { return impl_->replay->size(); }
 
 void D3qnTrainer::SaveCheckpoint(const std::filesystem::path& path) const {
-  ASL_DEMAND(!impl_->thread.joinable());
+  ASL_DEMAND(!impl_->control.started());
   asl::rl::SaveCheckpoint(path, impl_->MakeCheckpoint());
 }
 

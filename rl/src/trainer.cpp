@@ -1,16 +1,13 @@
 #include "rl/trainer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "common/assert.h"
 #include "common/atomic_file.h"
@@ -79,14 +76,8 @@ struct Trainer::Impl {
   int64_t live_steps = 0;
   int64_t live_episodes = 0;
 
-  // control
-  std::mutex control_mutex;
-  std::condition_variable control_cv;
-  bool pause_requested = false;
-  std::atomic<bool> stop_requested{false};
-  std::thread thread;
-  RunSummary thread_summary;
-  std::exception_ptr thread_error;
+  // start / pause / stop, and the thread of Start()
+  internal::RunControl control;
 
   // rollout storage, time-major (t·N + n)
   std::vector<float> images, states, actions, log_probs, values, advantages, returns;
@@ -184,14 +175,6 @@ struct Trainer::Impl {
     asl::rl::SaveCheckpoint(RunPath(kCheckpointFile), MakeCheckpoint());
   }
 
-  // Waits while paused; returns true when a stop was requested.
-  bool CheckControl() {
-    if (stop_requested.load()) return true;
-    std::unique_lock lock(control_mutex);
-    control_cv.wait(lock, [&] { return !pause_requested || stop_requested.load(); });
-    return stop_requested.load();
-  }
-
   void ReportEpisode(EnvSlot& slot, int n, int64_t steps_now, double& return_sum,
                      int& return_count) {
     EpisodeStats e;
@@ -268,7 +251,7 @@ RunSummary Trainer::Impl::Run() {
       start = progress;
     }
     if (start.env_steps >= options.total_steps) break;
-    if (CheckControl()) {
+    if (control.CheckControl()) {
       summary.stopped = true;
       break;
     }
@@ -283,7 +266,7 @@ RunSummary Trainer::Impl::Run() {
     int return_count = 0;
     bool stopped = false;
     for (int t = 0; t < t_steps; ++t) {
-      if (CheckControl()) {
+      if (control.CheckControl()) {
         stopped = true;
         break;
       }
@@ -524,21 +507,7 @@ Trainer::Trainer(const TrainerOptions& options_in, EnvFactory make_env, TrainerC
   im.flops_per_sample = static_cast<double>(im.agent->Describe().flops);
   if (resume_from) {
     const std::string source = (std::filesystem::path(o.run_dir) / kCheckpointFile).string();
-    if (!(resume_from->input == im.input)) {
-      throw InputError(source + ": the checkpoint was trained on " +
-                       std::to_string(resume_from->input.channels) + "x" +
-                       std::to_string(resume_from->input.height) + "x" +
-                       std::to_string(resume_from->input.width) + " images with " +
-                       std::to_string(resume_from->input.state_size) +
-                       " state values, these envs give " + std::to_string(im.input.channels) + "x" +
-                       std::to_string(im.input.height) + "x" + std::to_string(im.input.width) +
-                       " with " + std::to_string(im.input.state_size) +
-                       " (resume with the same world and "
-                       "observation options)");
-    }
-    ThrowUnless(resume_from->env_rngs.size() == static_cast<size_t>(o.num_envs),
-                source + ": rng.envs: has " + std::to_string(resume_from->env_rngs.size()) +
-                    " generators for " + std::to_string(o.num_envs) + " envs");
+    internal::CheckResumeMatches(*resume_from, im.input, o.num_envs, source);
     im.agent->ImportTensors(resume_from->tensors, source);
     internal::RngFromText(im.rng, resume_from->trainer_rng, source);
     for (int n = 0; n < o.num_envs; ++n) {
@@ -555,66 +524,25 @@ Trainer::Trainer(const TrainerOptions& options_in, EnvFactory make_env, TrainerC
   im.OpenCsvs(im.resumed);
 }
 
-Trainer::~Trainer() {
-  if (impl_->thread.joinable()) {
-    RequestStop();
-    impl_->thread.join();
-  }
-}
+Trainer::~Trainer() { impl_->control.Shutdown(); }
 
 RunSummary Trainer::Run() { return impl_->Run(); }
 
 void Trainer::Start() {
-  ASL_DEMAND(!impl_->thread.joinable());
-  impl_->thread = std::thread([this] {
-    try {
-      impl_->thread_summary = impl_->Run();
-    } catch (...) {
-      impl_->thread_error = std::current_exception();
-    }
-  });
+  impl_->control.Start([this] { return impl_->Run(); });
 }
 
-RunSummary Trainer::Wait() {
-  if (impl_->thread.joinable()) impl_->thread.join();
-  if (impl_->thread_error) {
-    std::exception_ptr error = impl_->thread_error;
-    impl_->thread_error = nullptr;
-    std::rethrow_exception(error);
-  }
-  return impl_->thread_summary;
-}
+RunSummary Trainer::Wait() { return impl_->control.Wait(); }
 
 RunSummary Trainer::Stop() {
   RequestStop();
   return Wait();
 }
 
-void Trainer::Pause() {
-  std::lock_guard lock(impl_->control_mutex);
-  impl_->pause_requested = true;
-}
-
-void Trainer::Continue() {
-  {
-    std::lock_guard lock(impl_->control_mutex);
-    impl_->pause_requested = false;
-  }
-  impl_->control_cv.notify_all();
-}
-
-void Trainer::RequestStop() {
-  {
-    std::lock_guard lock(impl_->control_mutex);
-    impl_->stop_requested = true;
-  }
-  impl_->control_cv.notify_all();
-}
-
-bool Trainer::paused() const {
-  std::lock_guard lock(impl_->control_mutex);
-  return impl_->pause_requested;
-}
+void Trainer::Pause() { impl_->control.Pause(); }
+void Trainer::Continue() { impl_->control.Continue(); }
+void Trainer::RequestStop() { impl_->control.RequestStop(); }
+bool Trainer::paused() const { return impl_->control.paused(); }
 
 TrainingProgress Trainer::progress() const {
   std::lock_guard lock(impl_->progress_mutex);
@@ -628,7 +556,7 @@ const TransferReport& Trainer::transfer_report() const { return impl_->transfer;
 bool Trainer::resumed() const { return impl_->resumed; }
 
 void Trainer::SaveCheckpoint(const std::filesystem::path& path) const {
-  ASL_DEMAND(!impl_->thread.joinable());
+  ASL_DEMAND(!impl_->control.started());
   asl::rl::SaveCheckpoint(path, impl_->MakeCheckpoint());
 }
 

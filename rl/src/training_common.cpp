@@ -4,10 +4,91 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "common/assert.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 
 namespace asl::rl::internal {
+
+void RunControl::Start(std::function<RunSummary()> run) {
+  ASL_DEMAND(!thread_.joinable());
+  error_ = nullptr;
+  thread_ = std::thread([this, run = std::move(run)] {
+    try {
+      summary_ = run();
+    } catch (...) {
+      error_ = std::current_exception();
+    }
+  });
+}
+
+RunSummary RunControl::Wait() {
+  if (thread_.joinable()) thread_.join();
+  if (error_) {
+    std::exception_ptr error = error_;
+    error_ = nullptr;
+    std::rethrow_exception(error);
+  }
+  return summary_;
+}
+
+void RunControl::Shutdown() {
+  if (!thread_.joinable()) return;
+  RequestStop();
+  thread_.join();
+}
+
+void RunControl::Pause() {
+  std::lock_guard lock(mutex_);
+  pause_requested_ = true;
+}
+
+void RunControl::Continue() {
+  {
+    std::lock_guard lock(mutex_);
+    pause_requested_ = false;
+  }
+  cv_.notify_all();
+}
+
+void RunControl::RequestStop() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_requested_ = true;
+  }
+  cv_.notify_all();
+}
+
+bool RunControl::paused() const {
+  std::lock_guard lock(mutex_);
+  return pause_requested_;
+}
+
+bool RunControl::CheckControl() {
+  if (stop_requested_.load()) return true;
+  std::unique_lock lock(mutex_);
+  cv_.wait(lock, [&] { return !pause_requested_ || stop_requested_.load(); });
+  return stop_requested_.load();
+}
+
+void CheckResumeMatches(const Checkpoint& checkpoint, const NetworkInput& input, int num_envs,
+                        const std::string& source) {
+  const auto describe = [](const NetworkInput& in) {
+    return std::to_string(in.channels) + "x" + std::to_string(in.height) + "x" +
+           std::to_string(in.width) + " images with " + std::to_string(in.state_size) +
+           " state values";
+  };
+  if (!(checkpoint.input == input)) {
+    throw InputError(source + ": the checkpoint was trained on " + describe(checkpoint.input) +
+                     ", these envs give " + describe(input) +
+                     " (resume with the same world and observation options)");
+  }
+  if (checkpoint.env_rngs.size() != static_cast<size_t>(num_envs)) {
+    throw InputError(source + ": rng.envs: has " + std::to_string(checkpoint.env_rngs.size()) +
+                     " generators for " + std::to_string(num_envs) +
+                     " envs (resume with the run's number of envs)");
+  }
+}
 
 std::string RngToText(const std::mt19937_64& rng) {
   std::ostringstream out;

@@ -1,14 +1,66 @@
 #pragma once
 
-// Private: small pieces of a training run that do not depend on the algorithm (RNG state as
-// text, per-env seeds, CSV truncation and stale temporaries on resume). Used by both trainers.
+// Private: the pieces of a training run that do not depend on the algorithm (start / pause /
+// stop on a thread, the resume check, RNG state as text, per-env seeds, CSV truncation and
+// stale temporaries on resume). Used by both trainers.
 
+#include <atomic>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <filesystem>
+#include <functional>
+#include <mutex>
 #include <random>
 #include <string>
+#include <thread>
+
+#include "rl/checkpoint.h"
+#include "rl/trainer.h"
 
 namespace asl::rl::internal {
+
+/// A training loop's controls: it runs on the caller's thread or, after Start(), on its own;
+/// Pause / Continue / RequestStop come from any thread, and the loop calls CheckControl()
+/// between steps. The owner's destructor calls Shutdown() before the state the loop uses goes
+/// (RunControl's own destructor does it too, as a last resort).
+class RunControl {
+ public:
+  RunControl() = default;
+  ~RunControl() { Shutdown(); }
+  RunControl(const RunControl&) = delete;
+  RunControl& operator=(const RunControl&) = delete;
+
+  /// Runs `run` on a new thread. @pre not started (or waited for) already.
+  void Start(std::function<RunSummary()> run);
+  /// Joins the thread of Start() and returns what `run` returned; rethrows its exception.
+  RunSummary Wait();
+  /// RequestStop() and join, without rethrowing (destructors).
+  void Shutdown();
+  bool started() const { return thread_.joinable(); }
+
+  void Pause();        ///< CheckControl() then waits (thread-safe)
+  void Continue();     ///< undoes Pause() (thread-safe)
+  void RequestStop();  ///< thread-safe; also wakes a paused loop
+  bool paused() const;
+
+  /// For the loop: waits while paused; true when a stop was requested.
+  bool CheckControl();
+
+ private:
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  bool pause_requested_ = false;  ///< guarded by mutex_
+  std::atomic<bool> stop_requested_{false};
+  std::thread thread_;
+  RunSummary summary_;  ///< of the thread's run, read after the join
+  std::exception_ptr error_;
+};
+
+/// Refuses to resume from `checkpoint` (read from `source`) with envs that give `input` or
+/// with another number of envs. @throws InputError naming the file, what differs and the fix.
+void CheckResumeMatches(const Checkpoint& checkpoint, const NetworkInput& input, int num_envs,
+                        const std::string& source);
 
 /// The generator's state as text (operator<<), for checkpoints.
 std::string RngToText(const std::mt19937_64& rng);
