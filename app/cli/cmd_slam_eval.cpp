@@ -21,7 +21,11 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
   options.slam.matcher.refine_iterations =
       int(args.Integer("--refine", options.slam.matcher.refine_iterations));
   const double astep_rad = args.Number("--astep", options.slam.matcher.astep_rad);
-  const double motion_scale = args.Number("--motion-scale", 1.0);
+  asl::mapping::MotionModelOptions& motion = options.slam.motion;
+  motion.srr = args.Number("--srr", motion.srr);
+  motion.srt = args.Number("--srt", motion.srt);
+  motion.str = args.Number("--str", motion.str);
+  motion.stt = args.Number("--stt", motion.stt);
   const long long free_check =
       args.Integer("--free-check", options.slam.matcher.require_free_in_front ? 1 : 0);
   const long long trace_free =
@@ -43,11 +47,8 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
   options.slam.particle_maps_trace_free_space = trace_free == 1;
   asl::ThrowUnless(astep_rad > 0 && astep_rad < 1, "asl slam-eval: --astep must be in (0, 1) rad");
   options.slam.matcher.astep_rad = astep_rad;
-  asl::ThrowUnless(motion_scale >= 0, "asl slam-eval: --motion-scale must be >= 0");
-  options.slam.motion.srr *= motion_scale;
-  options.slam.motion.srt *= motion_scale;
-  options.slam.motion.str *= motion_scale;
-  options.slam.motion.stt *= motion_scale;
+  asl::ThrowUnless(motion.srr >= 0 && motion.srt >= 0 && motion.str >= 0 && motion.stt >= 0,
+                   "asl slam-eval: --srr, --srt, --str and --stt must be >= 0");
   options.seed = uint64_t(seed);
   options.slam.particles = int(particles);
   options.max_scans = int(max_scans);
@@ -65,7 +66,10 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
                          {"proposal_samples", options.slam.proposal_samples},
                          {"refine_iterations", options.slam.matcher.refine_iterations},
                          {"astep_rad", options.slam.matcher.astep_rad},
-                         {"motion_scale", motion_scale},
+                         {"srr", motion.srr},
+                         {"srt", motion.srt},
+                         {"str", motion.str},
+                         {"stt", motion.stt},
                          {"free_check", options.slam.matcher.require_free_in_front},
                          {"scans", r.scans},
                          {"processed_scans", r.processed_scans},
@@ -108,8 +112,8 @@ const bool registered = asl::cli::RegisterCommand({
     .usage =
         "asl slam-eval --log L [--noise default|none|strong] [--seed S] [--particles N]\n"
         "              [--max-scans N] [--proposal-samples K] [--refine R] [--free-check 0|1]\n"
-        "              [--trace-free 0|1] [--astep RAD] [--motion-scale S] [--out DIR]\n"
-        "              [--map-name NAME] [--write-noisy-log F] [--json]\n"
+        "              [--trace-free 0|1] [--astep RAD] [--srr A] [--srt B] [--str C] [--stt D]\n"
+        "              [--out DIR] [--map-name NAME] [--write-noisy-log F] [--json]\n"
         "  The log's scan poses are the reference; odometry is made from their increments\n"
         "  with seeded noise (docs/slam.md). Prints ATE/RPE of SLAM and odometry, ms per\n"
         "  scan, real-time factor and peak memory; --out writes <name>.pgm/.yaml/.png and\n"
@@ -118,7 +122,8 @@ const bool registered = asl::cli::RegisterCommand({
         "  --trace-free 0 keeps only beam endpoints in each particle's map, as slam_gmapping\n"
         "  does (the map files are then drawn along the best trajectory); 1 (default) also\n"
         "  traces free space along every beam. --astep sets the matcher's first rotation step\n"
-        "  (rad); --motion-scale multiplies the filter's srr/srt/str/stt.",
+        "  (rad). --srr/--srt/--str/--stt set the filter's motion noise (defaults 0.1, 0.1,\n"
+        "  0.1, 0.1: ROS's srr and str, half of ROS's srt and stt; --srt 0.2 --stt 0.2 is ROS).",
     .run = RunSlamEvalCommand,
 });
 

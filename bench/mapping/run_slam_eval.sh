@@ -18,14 +18,17 @@ done
 python3 - "$out" <<'PY'
 import json, statistics, sys
 out = sys.argv[1]
-print("| log | seed | ATE SLAM (m) | ATE odometry (m) | RPE 1 m (m) | RPE 5 m (m) | ms/scan | real time × (wall) | real time × (CPU) | peak RSS (MiB) | maps (MiB) |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("| log | seed | ATE SLAM (m) | ATE odometry (m) | RPE 1 m (m) | RPE 5 m (m) | filter CPU (s) | ms/scan (CPU) | real time × (CPU) | real time × (wall) | peak RSS, process (MiB) | RSS growth (MiB) | maps, peak (MiB) | resamplings |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+for log in ["intel", "csail", "aces"]:
+    for s in (1, 2, 3):
+        r = json.load(open(f"{out}/{log}_{s}.json"))
+        rt = lambda v: f"({v:.0f})" if log == "csail" else f"{v:.0f}"
+        print(f"| {log} | {s} | {r['ate_rmse_m']:.3f} | {r['odom_ate_rmse_m']:.2f} | {r['rpe_1m_m']:.3f} | {r['rpe_5m_m']:.3f} | "
+              f"{r['processing_cpu_s']:.1f} | {1000*r['processing_cpu_s']/r['scans']:.1f} | {rt(r['realtime_factor_cpu'])} | {rt(r['realtime_factor'])} | "
+              f"{r['peak_rss_mb']:.0f} | {r['peak_rss_growth_mb']:.0f} | {r['peak_map_mb']:.0f} | {r['resamplings']} |")
 for log in ["intel", "csail", "aces"]:
     rows = [json.load(open(f"{out}/{log}_{s}.json")) for s in (1, 2, 3)]
-    for s, r in zip((1, 2, 3), rows):
-        print(f"| {log} | {s} | {r['ate_rmse_m']:.3f} | {r['odom_ate_rmse_m']:.2f} | {r['rpe_1m_m']:.3f} | "
-              f"{r['rpe_5m_m']:.3f} | {r['ms_per_scan']:.1f} | {r['realtime_factor']:.0f} | "
-              f"{r['realtime_factor_cpu']:.0f} | {r['peak_rss_mb']:.0f} | {r['peak_map_mb']:.0f} |")
-    print(f"| **{log} median** | | **{statistics.median(r['ate_rmse_m'] for r in rows):.3f}** | | "
-          f"{statistics.median(r['rpe_1m_m'] for r in rows):.3f} | {statistics.median(r['rpe_5m_m'] for r in rows):.3f} | | | | | |")
+    print(f"{log}: median ATE {statistics.median(r['ate_rmse_m'] for r in rows):.3f} m, "
+          f"RPE 1 m {statistics.median(r['rpe_1m_m'] for r in rows):.3f} m")
 PY

@@ -51,6 +51,10 @@ GMappingOptions SlamEvalFilterOptions() {
   options.angular_update_rad = 0.0;
   options.matcher.refine_iterations = 5;
   options.matcher.require_free_in_front = false;
+  // half of ROS's rotation noise: srt = stt = 0.2 spread the particles' headings by ~11° per
+  // metre, beyond what the hill climbing pulls back into the right optimum
+  options.motion.srt = 0.1;
+  options.motion.stt = 0.1;
   return options;
 }
 

@@ -59,8 +59,10 @@ TEST(SlamEvalTest, IntelFirst300ScansStayWithinTheAteBound) {
   EXPECT_GT(r.odom_ate_rmse_m, 1.0);  // the noise is real: odometry alone is far worse
   EXPECT_LT(r.rpe_1m_m, 0.15);
   EXPECT_GT(r.resamplings, 0);
-  // 30 particles cost far less than 30 maps: they share unchanged patches
-  EXPECT_LT(r.peak_map_mb, 30 * r.best_map_mb / 2);
+  // 30 particles cost less than 30 maps: they share unchanged patches (~19 maps' worth here;
+  // resampled copies share everything, and with half of ROS's rotation noise the filter
+  // resamples less often than with ROS's)
+  EXPECT_LT(r.peak_map_mb, 30 * r.best_map_mb * 2 / 3);
 
   // the map files load, and the noisy log holds exactly the odometry that was used
   const TrinaryMap map = ReadPgmYaml(dir / "map.yaml");
@@ -74,6 +76,29 @@ TEST(SlamEvalTest, IntelFirst300ScansStayWithinTheAteBound) {
     EXPECT_DOUBLE_EQ(noisy.scans[i].X_OR.theta, r.odometry[i].theta);
   }
   std::filesystem::remove_all(dir);
+}
+
+// The evaluation halves ROS's rotation noise (srt, stt): with ROS's, more particles' matches
+// end in a wrong optimum, their weights collapse and the filter resamples more often.
+TEST(SlamEvalTest, HalfOfRosRotationNoiseResamplesLessOnIntel) {
+  if (!std::filesystem::exists(IntelLog())) {
+    GTEST_SKIP() << "needs " << IntelLog() << " (the shared CARMEN datasets)";
+  }
+  SlamEvalOptions options;
+  EXPECT_EQ(options.slam.motion.srr, 0.1);
+  EXPECT_EQ(options.slam.motion.srt, 0.1);
+  EXPECT_EQ(options.slam.motion.str, 0.1);
+  EXPECT_EQ(options.slam.motion.stt, 0.1);
+  options.log_path = IntelLog();
+  options.max_scans = 300;
+  options.seed = 1;
+  const SlamEvalResult half = RunSlamEval(options);
+  options.slam.motion.srt = 0.2;
+  options.slam.motion.stt = 0.2;
+  const SlamEvalResult ros = RunSlamEval(options);
+  // seed 1: 15 vs 38 resamplings, ATE 0.036 vs 0.076 m
+  EXPECT_LT(half.resamplings, 0.7 * ros.resamplings);
+  EXPECT_LT(half.ate_rmse_m, 0.1);
 }
 
 }  // namespace

@@ -30,11 +30,13 @@ std::vector<Pose2> MakeNoisyOdometry(const std::vector<Pose2>& reference, Odomet
                                      uint64_t seed);
 
 /// The filter settings of the evaluation: ROS defaults, but every scan is processed
-/// (linear_update 0, angular_update 0), as in the GMapping runs we compare against, and the
-/// matcher's sub-cell refinement is on (5 rounds; on Intel seeds 1 and 2 it lowered ATE from
-/// 0.123 / 0.148 m to 0.096 / 0.124 m and RPE over 1 m from 0.078 / 0.073 to 0.062 / 0.067 m),
-/// and the free-in-front rule is off, as it is in effect in openslam_gmapping (Intel seeds
-/// 1 / 2 / 3: ATE 0.096 / 0.124 / 0.111 m with it, 0.078 / 0.057 / 0.078 m without).
+/// (linear_update 0, angular_update 0), as in the GMapping runs we compare against; the
+/// matcher's sub-cell refinement is on (5 rounds); the free-in-front rule is off, as it is in
+/// effect in openslam_gmapping (Intel seeds 1 / 2 / 3: ATE 0.096 / 0.124 / 0.111 m with it,
+/// 0.078 / 0.057 / 0.078 m without); and the rotation noise of the motion model is half of
+/// ROS's (srt = stt = 0.1 instead of 0.2; srr = str = 0.1 as ROS): with ROS's, ~13% of the
+/// particles' matches on Intel end in a wrong optimum, the filter resamples twice as often,
+/// and ATE is 0.078 / 0.057 / 0.078 m instead of 0.046 / 0.065 / 0.078 m (docs/BENCHMARKS.md).
 GMappingOptions SlamEvalFilterOptions();
 
 struct SlamEvalOptions {
