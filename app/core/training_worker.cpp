@@ -38,10 +38,7 @@ class RecordingEnv final : public rl::Env {
 }  // namespace
 
 TrainingWorker::TrainingWorker(sim::WorldSpec world, rl::ExplorationRun run)
-    : world_(std::move(world)), run_(std::move(run)) {
-  qRegisterMetaType<asl::rl::EpisodeStats>();
-  qRegisterMetaType<asl::rl::UpdateStats>();
-}
+    : world_(std::move(world)), run_(std::move(run)) {}
 
 TrainingWorker::~TrainingWorker() = default;
 
@@ -76,6 +73,25 @@ std::vector<rl::GradientStepStats> TrainingWorker::TakeGradientSteps() {
   return steps;
 }
 
+std::vector<rl::EpisodeStats> TrainingWorker::TakeEpisodes() {
+  std::vector<rl::EpisodeStats> episodes;
+  std::lock_guard<std::mutex> lock(live_mutex_);
+  episodes.swap(episodes_);
+  return episodes;
+}
+
+std::vector<rl::UpdateStats> TrainingWorker::TakeUpdates() {
+  std::vector<rl::UpdateStats> updates;
+  std::lock_guard<std::mutex> lock(live_mutex_);
+  updates.swap(updates_);
+  return updates;
+}
+
+TrainingOutcome TrainingWorker::outcome() {
+  std::lock_guard<std::mutex> lock(live_mutex_);
+  return outcome_;
+}
+
 namespace {
 
 // Appends to a live trace that nobody may be collecting: beyond `max_size` the older half goes.
@@ -97,8 +113,14 @@ void TrainingWorker::Run() {
     env.simulator.seed = run_.trainer.seed;
     env.camera.seed = run_.trainer.seed;
     rl::TrainerCallbacks callbacks;
-    callbacks.on_episode = [this](const rl::EpisodeStats& stats) { emit Episode(stats); };
-    callbacks.on_update = [this](const rl::UpdateStats& stats) { emit Update(stats); };
+    callbacks.on_episode = [this](const rl::EpisodeStats& stats) {
+      std::lock_guard<std::mutex> lock(live_mutex_);
+      episodes_.push_back(stats);
+    };
+    callbacks.on_update = [this](const rl::UpdateStats& stats) {
+      std::lock_guard<std::mutex> lock(live_mutex_);
+      updates_.push_back(stats);
+    };
     callbacks.on_gradient_step = [this](const rl::GradientStepStats& step) {
       std::lock_guard<std::mutex> lock(live_mutex_);
       AppendBounded(gradient_steps_, step, kMaxLiveSteps);
@@ -116,7 +138,13 @@ void TrainingWorker::Run() {
     // PPO (rppo / ppo / conv) or D3QN, by run_.trainer.network.algo
     const std::unique_ptr<rl::TrainingRun> trainer =
         rl::MakeTrainingRun(run_.trainer, make_env, callbacks);
-    emit Started(trainer->transfer_report().copied, trainer->transfer_report().skipped);
+    {
+      std::lock_guard<std::mutex> lock(live_mutex_);
+      outcome_.started = true;
+      outcome_.transfer_copied = trainer->transfer_report().copied;
+      outcome_.transfer_skipped = trainer->transfer_report().skipped;
+    }
+    emit Started();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       trainer_ = trainer.get();
@@ -135,11 +163,20 @@ void TrainingWorker::Run() {
       std::lock_guard<std::mutex> lock(mutex_);
       trainer_ = nullptr;
     }
-    emit Finished(QString::fromStdString((run_dir / rl::Trainer::kCheckpointFile).string()),
-                  summary.stopped, QString());
+    const QString checkpoint =
+        QString::fromStdString((run_dir / rl::Trainer::kCheckpointFile).string());
+    std::lock_guard<std::mutex> lock(live_mutex_);
+    outcome_.checkpoint = checkpoint;
+    outcome_.stopped = summary.stopped;
+    outcome_.finished = true;
   } catch (const std::exception& error) {
-    emit Finished(QString(), false, QString::fromUtf8(error.what()));
+    std::lock_guard<std::mutex> lock(live_mutex_);
+    outcome_.checkpoint.clear();
+    outcome_.stopped = false;
+    outcome_.error = QString::fromUtf8(error.what());
+    outcome_.finished = true;
   }
+  emit Finished();
 }
 
 }  // namespace asl::app

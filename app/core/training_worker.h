@@ -13,8 +13,12 @@
 /// @file
 /// Training off the GUI thread: a Qt Core object whose Run() (called on a worker thread)
 /// builds the trainer (rl::MakeTrainingRun: PPO or D3QN) for an exploration run and trains; the
-/// trainer's per-episode and per-update callbacks (on the training thread) copy their stats into
-/// queued signals. Stop() from any thread ends the run within one update; the trainer writes its
+/// trainer's callbacks (on the training thread) queue their stats (episodes, updates, gradient
+/// steps, env 0's steps) under a std::mutex, and the GUI takes them on its timer. The start and
+/// the end of the run (TrainingOutcome) are kept the same way and announced by payload-free
+/// signals. The data never crosses threads as queued signal arguments: a std::mutex of ours is
+/// a hand-over ThreadSanitizer sees, Qt's event queue (an uninstrumented Qt's futex) is not.
+/// RequestStop() from any thread ends the run within one update; the trainer writes its
 /// checkpoint on stop.
 
 namespace asl::app {
@@ -29,7 +33,20 @@ struct TrainingStep {
   bool episode_end = false;  ///< the episode ended with this step (collision or MAX_T)
 };
 
-/// Trains one exploration run. Create on the GUI thread, call Run() on a worker thread.
+/// How a run started and ended.
+struct TrainingOutcome {
+  bool started = false;      ///< the trainer was built and trains
+  int transfer_copied = 0;   ///< tensors copied from a transfer source (fine-tuning), else 0
+  int transfer_skipped = 0;  ///< tensors of the transfer source left as initialised, else 0
+  bool finished = false;     ///< Run() ended: the fields below are set
+  QString checkpoint;        ///< the checkpoint written (empty on error)
+  bool stopped = false;      ///< ended by RequestStop before the total steps
+  QString error;             ///< empty on success
+};
+
+/// Trains one exploration run. Create on the GUI thread (its signals then reach GUI-thread
+/// receivers queued), call Run() on a worker thread (a std::thread: start and join visible to
+/// ThreadSanitizer).
 class TrainingWorker : public QObject {
   Q_OBJECT
 
@@ -51,15 +68,19 @@ class TrainingWorker : public QObject {
   /// The learner's gradient steps since the previous call, oldest first (PPO only; at most
   /// kMaxLiveSteps, as TakeLiveSteps): the live trace while the actors wait for the update.
   std::vector<rl::GradientStepStats> TakeGradientSteps();
+  /// The episodes that ended since the previous call, in the order the trainer reported them
+  /// (all of them: the plots show every episode of episodes.csv). Any thread.
+  std::vector<rl::EpisodeStats> TakeEpisodes();
+  /// The updates since the previous call, oldest first (all of them). Any thread.
+  std::vector<rl::UpdateStats> TakeUpdates();
+  /// How the run started and ended so far (a copy). Any thread.
+  TrainingOutcome outcome();
 
  signals:
-  /// The trainer is built and about to train. From a transfer source (fine-tuning) it copied
-  /// `transfer_copied` tensors and left `transfer_skipped` as initialised; 0 and 0 otherwise.
-  void Started(int transfer_copied, int transfer_skipped);
-  void Episode(asl::rl::EpisodeStats stats);
-  void Update(asl::rl::UpdateStats stats);
-  /// The run ended; `checkpoint` is the file written (empty on error), `error` empty on success.
-  void Finished(QString checkpoint, bool stopped, QString error);
+  /// The trainer is built and about to train (outcome().started; the transfer counts there).
+  void Started();
+  /// Run() ended (outcome().finished); the last stats are queued before it.
+  void Finished();
 
  private:
   sim::WorldSpec world_;
@@ -71,9 +92,9 @@ class TrainingWorker : public QObject {
   std::mutex live_mutex_;
   std::vector<TrainingStep> live_steps_;               ///< guarded by live_mutex_
   std::vector<rl::GradientStepStats> gradient_steps_;  ///< guarded by live_mutex_
+  std::vector<rl::EpisodeStats> episodes_;             ///< guarded by live_mutex_
+  std::vector<rl::UpdateStats> updates_;               ///< guarded by live_mutex_
+  TrainingOutcome outcome_;                            ///< guarded by live_mutex_
 };
 
 }  // namespace asl::app
-
-Q_DECLARE_METATYPE(asl::rl::EpisodeStats)
-Q_DECLARE_METATYPE(asl::rl::UpdateStats)

@@ -18,7 +18,6 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
-#include <QThread>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -352,10 +351,9 @@ void TrainController::CreateActions() {
 }
 
 TrainController::~TrainController() {
-  if (thread_ != nullptr) {
+  if (thread_.joinable()) {
     worker_->RequestStop();
-    thread_->wait();
-    delete thread_;
+    thread_.join();
   }
 }
 
@@ -465,39 +463,25 @@ bool TrainController::Launch(rl::ExplorationRun run, const sim::WorldSpec& world
   const QString source = QString::fromStdString(run.trainer.transfer.source_checkpoint);
   worker_ = std::make_unique<TrainingWorker>(world, std::move(run));
   TrainingWorker* worker = worker_.get();
-  connect(worker, &TrainingWorker::Episode, this, &TrainController::OnEpisode);
-  connect(worker, &TrainingWorker::Update, this, &TrainController::OnUpdate);
-  connect(worker, &TrainingWorker::Started, this,
-          [this, finetune, source](int copied, int skipped) {
-            if (finetune) {
-              window_->statusBar()->showMessage(
-                  QStringLiteral("Fine-tuning from %1: %2 tensors copied, %3 kept as initialised")
-                      .arg(source)
-                      .arg(copied)
-                      .arg(skipped),
-                  15000);
-            }
-            emit TrainingStarted(copied, skipped);
-          });
-  connect(worker, &TrainingWorker::Finished, this,
-          [this, title](const QString& checkpoint, bool stopped, const QString& error) {
-            Join();
-            if (!error.isEmpty()) {
-              prompts_.show_error(window_, QStringLiteral("%1 stopped").arg(title), error);
-            } else {
-              last_checkpoint_ = checkpoint;
-              RememberRun(checkpoint, run_world_);
-              window_->statusBar()->showMessage(
-                  QStringLiteral("%1 %2; checkpoint %3")
-                      .arg(title, stopped ? QStringLiteral("stopped") : QStringLiteral("finished"),
-                           checkpoint),
-                  8000);
-            }
-            emit TrainingFinished(checkpoint, stopped, error);
-          });
-  thread_ = QThread::create([worker] { worker->Run(); });
-  thread_->setObjectName("training_worker");
-  thread_->start();
+  // episodes and updates are taken on the redraw timer; the worker's signals only announce the
+  // start and the end (emitted on the training thread: queued), their data is in outcome()
+  connect(worker, &TrainingWorker::Started, this, [this, finetune, source] {
+    if (worker_ == nullptr) return;
+    const TrainingOutcome outcome = worker_->outcome();
+    const int copied = outcome.transfer_copied, skipped = outcome.transfer_skipped;
+    if (finetune) {
+      window_->statusBar()->showMessage(
+          QStringLiteral("Fine-tuning from %1: %2 tensors copied, %3 kept as initialised")
+              .arg(source)
+              .arg(copied)
+              .arg(skipped),
+          15000);
+    }
+    emit TrainingStarted(copied, skipped);
+  });
+  connect(worker, &TrainingWorker::Finished, this, [this, title] { FinishRun(title); });
+  thread_ = std::thread([worker] { worker->Run(); });
+  run_active_ = true;
   clock_.start();
   progress_->setRange(0, 1000);
   progress_->setValue(0);
@@ -510,25 +494,42 @@ bool TrainController::Launch(rl::ExplorationRun run, const sim::WorldSpec& world
   return true;
 }
 
-void TrainController::Join() {
-  if (thread_ == nullptr) return;
-  thread_->wait();
-  delete thread_;
-  thread_ = nullptr;
-  QCoreApplication::sendPostedEvents(this);  // the last episodes and updates
-  OnTimer();
+bool TrainController::Join() {
+  if (!run_active_) return false;
+  run_active_ = false;
+  if (thread_.joinable()) thread_.join();
+  OnTimer();  // the last episodes, updates and steps
   redraw_timer_.stop();
   progress_->setVisible(false);
   train_action_->setEnabled(true);
   finetune_action_->setEnabled(true);
   stop_action_->setEnabled(false);
+  return true;
+}
+
+void TrainController::FinishRun(const QString& title) {
+  if (worker_ == nullptr || !Join()) return;  // reported already (StopTraining, a new run)
+  const TrainingOutcome outcome = worker_->outcome();
+  if (!outcome.error.isEmpty()) {
+    prompts_.show_error(window_, QStringLiteral("%1 stopped").arg(title), outcome.error);
+  } else {
+    last_checkpoint_ = outcome.checkpoint;
+    RememberRun(outcome.checkpoint, run_world_);
+    window_->statusBar()->showMessage(
+        QStringLiteral("%1 %2; checkpoint %3")
+            .arg(title, outcome.stopped ? QStringLiteral("stopped") : QStringLiteral("finished"),
+                 outcome.checkpoint),
+        8000);
+  }
+  emit TrainingFinished(outcome.checkpoint, outcome.stopped, outcome.error);
 }
 
 void TrainController::StopTraining() {
-  if (thread_ == nullptr) return;
+  if (!thread_.joinable()) return;
   worker_->RequestStop();
-  thread_->wait();
-  // deliver Finished (and the stats before it) now that the thread is done
+  thread_.join();
+  // deliver Finished (FinishRun reports the outcome) now that the thread is done; Join then
+  // tidies up should it not have come
   QCoreApplication::sendPostedEvents(this);
   Join();
 }
@@ -536,6 +537,9 @@ void TrainController::StopTraining() {
 void TrainController::OnTimer() {
   // env 0's steps since the last tick: the live trace, new data between updates
   if (worker_ != nullptr) {
+    // the episodes and updates since the last tick (all of them, in order)
+    for (const rl::EpisodeStats& stats : worker_->TakeEpisodes()) OnEpisode(stats);
+    for (const rl::UpdateStats& stats : worker_->TakeUpdates()) OnUpdate(stats);
     const std::vector<TrainingStep> steps = worker_->TakeLiveSteps();
     live_data_ticks_ += steps.empty() ? 0 : 1;
     for (const TrainingStep& step : steps) {
@@ -554,7 +558,7 @@ void TrainController::OnTimer() {
   drew = reward_plot_->Refresh() || drew;
   drew = loss_plot_->Refresh() || drew;
   drew = live_plot_->Refresh() || drew;
-  if (drew && thread_ != nullptr) {
+  if (drew && thread_.joinable()) {
     ++data_ticks_;
     if (last_data_tick_.isValid()) {
       longest_data_gap_ms_ = std::max(longest_data_gap_ms_, last_data_tick_.elapsed());
@@ -562,7 +566,7 @@ void TrainController::OnTimer() {
     last_data_tick_.start();
   }
   // the ETA between updates too (the progress itself moves per update)
-  if (thread_ != nullptr && progress_->value() > 0) {
+  if (thread_.joinable() && progress_->value() > 0) {
     const double fraction = progress_->value() / 1000.0;
     const double elapsed_s = clock_.elapsed() / 1000.0;
     progress_->setFormat(
@@ -645,7 +649,7 @@ void TrainController::ApplyOverlay() {
 bool TrainController::SaveCheckpoint(const QString& path) {
   // the running run's latest checkpoint on disk, else the last finished one
   QString source = last_checkpoint_;
-  if (thread_ != nullptr && last_run_) {
+  if (thread_.joinable() && last_run_) {
     const std::filesystem::path running =
         std::filesystem::path(last_run_->trainer.run_dir) / rl::Trainer::kCheckpointFile;
     if (std::filesystem::exists(running)) source = QString::fromStdString(running.string());
@@ -705,7 +709,7 @@ QString TrainController::DefaultFineTuneSource() const {
 }
 
 bool TrainController::eventFilter(QObject* watched, QEvent* event) {
-  if (watched == window_ && event->type() == QEvent::Close && thread_ != nullptr) {
+  if (watched == window_ && event->type() == QEvent::Close && thread_.joinable()) {
     if (!prompts_.confirm_stop(window_)) {
       event->ignore();
       return true;  // keep training, keep the window

@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "app/core/training_worker.h"
@@ -17,7 +18,6 @@
 
 class QAction;
 class QProgressBar;
-class QThread;
 class QWidget;
 
 /// @file
@@ -111,7 +111,7 @@ class TrainController : public QObject {
   bool StartFineTune(const FineTuneChoice& choice);
   /// Stops the run (the trainer writes its checkpoint) and joins the thread.
   void StopTraining();
-  bool running() const { return thread_ != nullptr; }
+  bool running() const { return thread_.joinable(); }
 
   /// Draws the episodes.csv of `run_folder` beside the live curves (return moving average and
   /// average instantaneous reward). False (error shown) when it cannot be read.
@@ -161,10 +161,15 @@ class TrainController : public QObject {
   void CreateActions();
   void OnEpisode(const rl::EpisodeStats& stats);
   void OnUpdate(const rl::UpdateStats& stats);
+  /// Takes the worker's queued stats into the plots and redraws them (the redraw timer).
   void OnTimer();
   void RememberRun(const QString& checkpoint, const QString& world);
   void ApplyOverlay();
-  void Join();
+  /// Joins the training thread, takes the last stats and resets the actions; false when the
+  /// run was already joined (then it does nothing).
+  bool Join();
+  /// Join(), then reports the worker's outcome (status bar or error, TrainingFinished) once.
+  void FinishRun(const QString& title);
 
   MainWindow* window_;
   TrainOptions options_;
@@ -179,7 +184,8 @@ class TrainController : public QObject {
   QAction* stop_action_ = nullptr;
   QAction* settings_action_ = nullptr;
   std::unique_ptr<TrainingWorker> worker_;
-  QThread* thread_ = nullptr;
+  std::thread thread_;       ///< runs worker_->Run(); joined by Join and the destructor
+  bool run_active_ = false;  ///< a run was launched and not joined yet
   QTimer redraw_timer_;
   QElapsedTimer clock_;
   std::vector<double> returns_;
