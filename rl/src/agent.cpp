@@ -50,18 +50,9 @@ struct Agent::Impl {
   std::vector<std::string> names;     // parameter names, in registration order
   std::vector<torch::Tensor> params;  // the same parameters
   std::vector<bool> is_trunk;
-  std::vector<torch::Tensor> adam_m, adam_v;
-  std::vector<int64_t> adam_steps;
+  AdamState adam;
 
-  void ResetOptimizer() {
-    adam_m.clear();
-    adam_v.clear();
-    for (const torch::Tensor& p : params) {
-      adam_m.push_back(torch::zeros_like(p));
-      adam_v.push_back(torch::zeros_like(p));
-    }
-    adam_steps.assign(params.size(), 0);
-  }
+  void ResetOptimizer() { adam.Reset(params); }
 
   // The parameters and the Adam state, copied: what an update restores after a blow-up.
   struct Saved {
@@ -74,10 +65,10 @@ struct Agent::Impl {
     Saved saved;
     for (size_t i = 0; i < params.size(); ++i) {
       saved.params.push_back(params[i].detach().clone());
-      saved.adam_m.push_back(adam_m[i].clone());
-      saved.adam_v.push_back(adam_v[i].clone());
+      saved.adam_m.push_back(adam.m[i].clone());
+      saved.adam_v.push_back(adam.v[i].clone());
     }
-    saved.adam_steps = adam_steps;
+    saved.adam_steps = adam.steps;
     return saved;
   }
 
@@ -86,59 +77,18 @@ struct Agent::Impl {
     torch::NoGradGuard no_grad;
     for (size_t i = 0; i < params.size(); ++i) {
       params[i].copy_(saved.params[i]);
-      adam_m[i].copy_(saved.adam_m[i]);
-      adam_v[i].copy_(saved.adam_v[i]);
+      adam.m[i].copy_(saved.adam_m[i]);
+      adam.v[i].copy_(saved.adam_v[i]);
       if (params[i].grad().defined()) params[i].mutable_grad().zero_();
     }
-    adam_steps = saved.adam_steps;
+    adam.steps = saved.adam_steps;
   }
 
-  // Adam (Kingma & Ba) with per-parameter step counts, so that parameters frozen for a while
-  // (the trunk during transfer warm-up) start with correct bias correction when released.
   void AdamStep(double learning_rate, bool freeze_trunk) {
-    torch::NoGradGuard no_grad;
-    const double b1 = ppo.adam_beta1, b2 = ppo.adam_beta2;
-    for (size_t i = 0; i < params.size(); ++i) {
-      if (freeze_trunk && is_trunk[i]) continue;
-      const torch::Tensor& grad = params[i].grad();
-      if (!grad.defined()) continue;
-      const int64_t t = ++adam_steps[i];
-      adam_m[i].mul_(b1).add_(grad, 1.0 - b1);
-      adam_v[i].mul_(b2).addcmul_(grad, grad, 1.0 - b2);
-      const double correction1 = 1.0 - std::pow(b1, double(t));
-      const double correction2 = 1.0 - std::pow(b2, double(t));
-      const torch::Tensor denominator =
-          (adam_v[i].sqrt() / std::sqrt(correction2)).add_(ppo.adam_epsilon);
-      params[i].addcdiv_(adam_m[i], denominator, -learning_rate / correction1);
-    }
+    adam.Step(params, is_trunk, freeze_trunk, learning_rate, ppo.adam_beta1, ppo.adam_beta2,
+              ppo.adam_epsilon);
   }
 };
-
-namespace {
-
-NamedTensor ToNamed(const std::string& name, const torch::Tensor& tensor) {
-  NamedTensor out;
-  out.name = name;
-  const torch::Tensor t = tensor.detach().to(torch::kFloat).contiguous();
-  out.shape.assign(t.sizes().begin(), t.sizes().end());
-  out.values.assign(t.data_ptr<float>(), t.data_ptr<float>() + t.numel());
-  return out;
-}
-
-std::string ShapeText(const std::vector<int64_t>& shape) {
-  std::string text = "[";
-  for (size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
-  return text + "]";
-}
-
-void CopyInto(torch::Tensor& target, const NamedTensor& source) {
-  torch::NoGradGuard no_grad;
-  const torch::Tensor view =
-      torch::from_blob(const_cast<float*>(source.values.data()), source.shape, torch::kFloat);
-  target.copy_(view);
-}
-
-}  // namespace
 
 Agent::Agent(const NetworkOptions& network, const PpoOptions& ppo, const NetworkInput& input,
              uint64_t init_seed)
@@ -306,12 +256,12 @@ std::vector<NamedTensor> Agent::ExportTensors(bool include_optimizer) const {
   for (size_t i = 0; i < im.params.size(); ++i) out.push_back(ToNamed(im.names[i], im.params[i]));
   if (include_optimizer) {
     for (size_t i = 0; i < im.params.size(); ++i) {
-      out.push_back(ToNamed("adam.m." + im.names[i], im.adam_m[i]));
-      out.push_back(ToNamed("adam.v." + im.names[i], im.adam_v[i]));
+      out.push_back(ToNamed("adam.m." + im.names[i], im.adam.m[i]));
+      out.push_back(ToNamed("adam.v." + im.names[i], im.adam.v[i]));
       NamedTensor step;
       step.name = "adam.step." + im.names[i];
       step.shape = {1};
-      step.values = {static_cast<float>(im.adam_steps[i])};
+      step.values = {static_cast<float>(im.adam.steps[i])};
       out.push_back(std::move(step));
     }
   }
@@ -346,8 +296,8 @@ void Agent::ImportTensors(const std::vector<NamedTensor>& tensors, const std::st
   for (size_t i = 0; i < im.params.size(); ++i) {
     found.push_back(find(im.names[i], im.params[i], true));
     if (has_optimizer) {
-      found.push_back(find("adam.m." + im.names[i], im.adam_m[i], true));
-      found.push_back(find("adam.v." + im.names[i], im.adam_v[i], true));
+      found.push_back(find("adam.m." + im.names[i], im.adam.m[i], true));
+      found.push_back(find("adam.v." + im.names[i], im.adam.v[i], true));
       found.push_back(find("adam.step." + im.names[i], torch::zeros({1}), true));
     }
   }
@@ -363,9 +313,9 @@ void Agent::ImportTensors(const std::vector<NamedTensor>& tensors, const std::st
   for (size_t i = 0; i < im.params.size(); ++i) {
     CopyInto(im.params[i], *found[next++]);
     if (has_optimizer) {
-      CopyInto(im.adam_m[i], *found[next++]);
-      CopyInto(im.adam_v[i], *found[next++]);
-      im.adam_steps[i] = static_cast<int64_t>(found[next++]->values[0]);
+      CopyInto(im.adam.m[i], *found[next++]);
+      CopyInto(im.adam.v[i], *found[next++]);
+      im.adam.steps[i] = static_cast<int64_t>(found[next++]->values[0]);
     }
   }
   if (!has_optimizer) im.ResetOptimizer();

@@ -412,6 +412,55 @@ NetworkSummary DuelingQImpl::Describe() const {
   return summary;
 }
 
+void AdamState::Reset(const std::vector<torch::Tensor>& params) {
+  m.clear();
+  v.clear();
+  for (const torch::Tensor& p : params) {
+    m.push_back(torch::zeros_like(p));
+    v.push_back(torch::zeros_like(p));
+  }
+  steps.assign(params.size(), 0);
+}
+
+void AdamState::Step(const std::vector<torch::Tensor>& params, const std::vector<bool>& is_trunk,
+                     bool freeze_trunk, double learning_rate, double beta1, double beta2,
+                     double epsilon) {
+  torch::NoGradGuard no_grad;
+  for (size_t i = 0; i < params.size(); ++i) {
+    if (freeze_trunk && is_trunk[i]) continue;
+    const torch::Tensor& grad = params[i].grad();
+    if (!grad.defined()) continue;
+    const int64_t t = ++steps[i];
+    m[i].mul_(beta1).add_(grad, 1.0 - beta1);
+    v[i].mul_(beta2).addcmul_(grad, grad, 1.0 - beta2);
+    const double correction1 = 1.0 - std::pow(beta1, double(t));
+    const double correction2 = 1.0 - std::pow(beta2, double(t));
+    const torch::Tensor denominator = (v[i].sqrt() / std::sqrt(correction2)).add_(epsilon);
+    params[i].addcdiv_(m[i], denominator, -learning_rate / correction1);
+  }
+}
+
+NamedTensor ToNamed(const std::string& name, const torch::Tensor& tensor) {
+  NamedTensor out;
+  out.name = name;
+  const torch::Tensor t = tensor.detach().to(torch::kFloat).contiguous();
+  out.shape.assign(t.sizes().begin(), t.sizes().end());
+  out.values.assign(t.data_ptr<float>(), t.data_ptr<float>() + t.numel());
+  return out;
+}
+
+std::string ShapeText(const std::vector<int64_t>& shape) {
+  std::string text = "[";
+  for (size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
+  return text + "]";
+}
+
+void CopyInto(torch::Tensor& target, const NamedTensor& source) {
+  torch::NoGradGuard no_grad;
+  target.copy_(
+      torch::from_blob(const_cast<float*>(source.values.data()), source.shape, torch::kFloat));
+}
+
 }  // namespace internal
 
 NetworkSummary DescribeNetwork(const NetworkOptions& options, const NetworkInput& input) {

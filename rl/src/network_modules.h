@@ -1,7 +1,8 @@
 #pragma once
 
-// Private: libtorch modules of the actor-critic networks. Only a few TUs include this (each
-// costs ~20 s to compile); everything outside rl/src speaks rl/network.h.
+// Private: libtorch modules of the actor-critic and Q networks, and the tensor plumbing both
+// agents share (Adam, named-tensor copies). Only a few TUs include this (each costs ~20 s to
+// compile); everything outside rl/src speaks rl/network.h.
 
 #include <cstdint>
 #include <random>
@@ -10,9 +11,30 @@
 
 #include <torch/torch.h>
 
+#include "rl/checkpoint.h"
 #include "rl/network.h"
 
 namespace asl::rl::internal {
+
+/// Adam (Kingma & Ba) with per-parameter step counts, so that parameters frozen for a while
+/// (the trunk during a transfer warm-up) start with the right bias correction when released.
+struct AdamState {
+  std::vector<torch::Tensor> m, v;  ///< first and second moments, one per parameter
+  std::vector<int64_t> steps;       ///< steps taken by each parameter
+
+  /// Zero moments and steps for `params`.
+  void Reset(const std::vector<torch::Tensor>& params);
+  /// One step on every parameter with a gradient, except the trunk's when `freeze_trunk`.
+  void Step(const std::vector<torch::Tensor>& params, const std::vector<bool>& is_trunk,
+            bool freeze_trunk, double learning_rate, double beta1, double beta2, double epsilon);
+};
+
+/// A float copy of `tensor` under `name`, for checkpoints.
+NamedTensor ToNamed(const std::string& name, const torch::Tensor& tensor);
+/// "[a, b, c]".
+std::string ShapeText(const std::vector<int64_t>& shape);
+/// Copies `source`'s values into `target` (same shape; the caller checked).
+void CopyInto(torch::Tensor& target, const NamedTensor& source);
 
 /// Orthogonal initialisation (Saxe et al.) from our own generator, so a run seed fixes the
 /// weights without touching torch's global generator. Biases are zeroed by the caller.

@@ -12,27 +12,6 @@
 namespace asl::rl::internal {
 namespace {
 
-NamedTensor ToNamed(const std::string& name, const torch::Tensor& tensor) {
-  NamedTensor out;
-  out.name = name;
-  const torch::Tensor t = tensor.detach().to(torch::kFloat).contiguous();
-  out.shape.assign(t.sizes().begin(), t.sizes().end());
-  out.values.assign(t.data_ptr<float>(), t.data_ptr<float>() + t.numel());
-  return out;
-}
-
-std::string ShapeText(const std::vector<int64_t>& shape) {
-  std::string text = "[";
-  for (size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
-  return text + "]";
-}
-
-void CopyInto(torch::Tensor& target, const NamedTensor& source) {
-  torch::NoGradGuard no_grad;
-  target.copy_(
-      torch::from_blob(const_cast<float*>(source.values.data()), source.shape, torch::kFloat));
-}
-
 std::vector<int64_t> ShapeOf(const torch::Tensor& t) {
   return {t.sizes().begin(), t.sizes().end()};
 }
@@ -46,37 +25,13 @@ struct QAgent::Impl {
   std::vector<torch::Tensor> params;  // online parameters
   std::vector<torch::Tensor> target_params;
   std::vector<bool> is_trunk;
-  std::vector<torch::Tensor> adam_m, adam_v;
-  std::vector<int64_t> adam_steps;
+  AdamState adam;
 
-  void ResetOptimizer() {
-    adam_m.clear();
-    adam_v.clear();
-    for (const torch::Tensor& p : params) {
-      adam_m.push_back(torch::zeros_like(p));
-      adam_v.push_back(torch::zeros_like(p));
-    }
-    adam_steps.assign(params.size(), 0);
-  }
+  void ResetOptimizer() { adam.Reset(params); }
 
-  // Adam with per-parameter step counts (as the PPO agent), so that a trunk frozen during a
-  // transfer warm-up starts with the right bias correction when released.
   void AdamStep(double learning_rate, bool freeze_trunk) {
-    torch::NoGradGuard no_grad;
-    const double b1 = d3qn.adam_beta1, b2 = d3qn.adam_beta2;
-    for (size_t i = 0; i < params.size(); ++i) {
-      if (freeze_trunk && is_trunk[i]) continue;
-      const torch::Tensor& grad = params[i].grad();
-      if (!grad.defined()) continue;
-      const int64_t t = ++adam_steps[i];
-      adam_m[i].mul_(b1).add_(grad, 1.0 - b1);
-      adam_v[i].mul_(b2).addcmul_(grad, grad, 1.0 - b2);
-      const double correction1 = 1.0 - std::pow(b1, double(t));
-      const double correction2 = 1.0 - std::pow(b2, double(t));
-      const torch::Tensor denominator =
-          (adam_v[i].sqrt() / std::sqrt(correction2)).add_(d3qn.adam_epsilon);
-      params[i].addcdiv_(adam_m[i], denominator, -learning_rate / correction1);
-    }
+    adam.Step(params, is_trunk, freeze_trunk, learning_rate, d3qn.adam_beta1, d3qn.adam_beta2,
+              d3qn.adam_epsilon);
   }
 
   torch::Tensor Wrap(const float* data, std::vector<int64_t> shape) const {
@@ -201,12 +156,12 @@ std::vector<NamedTensor> QAgent::ExportTensors(bool include_training_state) cons
     out.push_back(ToNamed("target." + im.names[i].substr(4), im.target_params[i]));
   }
   for (size_t i = 0; i < im.params.size(); ++i) {
-    out.push_back(ToNamed("adam.m." + im.names[i], im.adam_m[i]));
-    out.push_back(ToNamed("adam.v." + im.names[i], im.adam_v[i]));
+    out.push_back(ToNamed("adam.m." + im.names[i], im.adam.m[i]));
+    out.push_back(ToNamed("adam.v." + im.names[i], im.adam.v[i]));
     NamedTensor step;
     step.name = "adam.step." + im.names[i];
     step.shape = {1};
-    step.values = {static_cast<float>(im.adam_steps[i])};
+    step.values = {static_cast<float>(im.adam.steps[i])};
     out.push_back(std::move(step));
   }
   return out;
@@ -262,9 +217,9 @@ void QAgent::ImportTensors(const std::vector<NamedTensor>& tensors, const std::s
   if (!has_target) UpdateTarget(1.0);
   if (has_optimizer) {
     for (size_t i = 0; i < im.params.size(); ++i) {
-      CopyInto(im.adam_m[i], *m[i]);
-      CopyInto(im.adam_v[i], *v[i]);
-      im.adam_steps[i] = static_cast<int64_t>(steps[i]->values[0]);
+      CopyInto(im.adam.m[i], *m[i]);
+      CopyInto(im.adam.v[i], *v[i]);
+      im.adam.steps[i] = static_cast<int64_t>(steps[i]->values[0]);
     }
   } else {
     im.ResetOptimizer();
