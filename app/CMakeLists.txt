@@ -32,7 +32,14 @@ if(ASL_BUILD_RL)
     cli/cmd_export_policy.cpp
   )
   target_link_libraries(asl PRIVATE asl::rl asl::app_core)
-  target_compile_definitions(asl PRIVATE ASL_HAVE_RL=1)
+  target_compile_definitions(asl PRIVATE ASL_HAVE_RL=1 ASL_SLAM_EVAL_IN_ASL_SLAM=1)
+  # asl slam-eval runs in asl-slam: the mapping commands without libtorch's ~160 MiB of
+  # libraries (see cli/cmd_slam_eval.cpp)
+  add_executable(asl-slam cli/main.cpp cli/cli.cpp cli/cmd_slam_eval.cpp)
+  target_include_directories(asl-slam PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(asl-slam PRIVATE asl::common asl::mapping)
+  asl_set_warnings(asl-slam)
+  add_dependencies(asl asl-slam)
 endif()
 asl_set_warnings(asl)
 

@@ -11,7 +11,7 @@
 namespace asl::cli {
 
 Arguments::Arguments(std::string command, std::vector<std::string> args)
-    : command_(std::move(command)) {
+    : command_(std::move(command)), given_(args) {
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (arg.rfind("--", 0) != 0 || arg.size() == 2) {

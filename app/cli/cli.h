@@ -43,6 +43,8 @@ class Arguments {
   void Finish() const;
 
   const std::string& command() const { return command_; }
+  /// The flags exactly as given (to hand the invocation on to another process).
+  const std::vector<std::string>& given() const { return given_; }
 
  private:
   struct Flag {
@@ -55,6 +57,7 @@ class Arguments {
 
   std::string command_;
   std::vector<Flag> flags_;
+  std::vector<std::string> given_;
   std::vector<std::string> known_;
 };
 

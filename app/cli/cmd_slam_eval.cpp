@@ -1,13 +1,46 @@
 // asl slam-eval: runs the GMapping-style SLAM on a CARMEN log with seeded odometry noise and
 // scores it against the log's reference poses (mapping/slam_eval.h does the work).
+//
+// Built into two programs: asl-slam (mapping only) runs it; asl, which links libtorch (and,
+// through Debian's libtorch, OpenCV and Qt 5: ~160 MiB resident before main), hands the
+// invocation on to asl-slam beside it (ASL_SLAM_EVAL_IN_ASL_SLAM), so that the evaluation's
+// time and peak memory are the filter's, not those of libraries it never uses.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <string>
+#include <vector>
+
+#include <unistd.h>
 
 #include "app/cli/cli.h"
 #include "mapping/slam_eval.h"
 
 namespace {
 
+#ifdef ASL_SLAM_EVAL_IN_ASL_SLAM
+// Replaces this process by `asl-slam slam-eval <flags>` from asl's own folder.
+int RunInAslSlam(asl::cli::Arguments& args) {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  const std::filesystem::path program = self.parent_path() / "asl-slam";
+  if (error || !std::filesystem::exists(program)) {
+    throw asl::InputError("asl slam-eval: runs in " + program.string() +
+                          ", which is missing (build it: cmake --build <build folder> --target "
+                          "asl-slam)");
+  }
+  std::vector<std::string> words = {program.string(), "slam-eval"};
+  words.insert(words.end(), args.given().begin(), args.given().end());
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  std::fflush(nullptr);
+  execv(program.c_str(), argv.data());
+  throw asl::InputError("asl slam-eval: cannot run " + program.string() + ": " +
+                        std::strerror(errno));
+}
+#else
 int RunSlamEvalCommand(asl::cli::Arguments& args) {
   asl::mapping::SlamEvalOptions options;
   options.log_path = args.String("--log", "a CARMEN log, plain or .gz");
@@ -105,6 +138,7 @@ int RunSlamEvalCommand(asl::cli::Arguments& args) {
   }
   return 0;
 }
+#endif
 
 const bool registered = asl::cli::RegisterCommand({
     .name = "slam-eval",
@@ -124,7 +158,11 @@ const bool registered = asl::cli::RegisterCommand({
         "  traces free space along every beam. --astep sets the matcher's first rotation step\n"
         "  (rad). --srr/--srt/--str/--stt set the filter's motion noise (defaults 0.1, 0.1,\n"
         "  0.1, 0.1: ROS's srr and str, half of ROS's srt and stt; --srt 0.2 --stt 0.2 is ROS).",
+#ifdef ASL_SLAM_EVAL_IN_ASL_SLAM
+    .run = RunInAslSlam,
+#else
     .run = RunSlamEvalCommand,
+#endif
 });
 
 }  // namespace

@@ -3,6 +3,9 @@
 // mesh, damaged checkpoints, a malformed CARMEN log. Each must exit non-zero (never by a
 // signal), print one error on stderr naming the file or flag and the fix, and leave no output
 // file behind.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -62,6 +65,45 @@ TEST(CliTest, TheBinaryRunsAndSucceedsOnGoodInput) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir.path() / "ok.png"));
   EXPECT_TRUE(fs::exists(dir.path() / "ok_depth.png"));
+}
+
+// A CARMEN log of a robot driving 1.9 m along the x axis of an empty 4 m x 4 m room, one
+// 180-beam FLASER scan (1 deg apart, from -90 deg) every 0.1 m.
+std::string SquareRoomLog() {
+  std::ostringstream log;
+  for (int i = 0; i < 20; ++i) {
+    const double x = -1.0 + 0.1 * i, y = 0.0;
+    log << "FLASER 180";
+    for (int b = 0; b < 180; ++b) {
+      const double angle = (-90.0 + b) * M_PI / 180.0;
+      const double c = std::cos(angle), s = std::sin(angle);
+      // distance to the first wall of the square [-2, 2]^2 along the beam
+      double range = 1e9;
+      if (c > 1e-9) range = std::min(range, (2.0 - x) / c);
+      if (c < -1e-9) range = std::min(range, (-2.0 - x) / c);
+      if (s > 1e-9) range = std::min(range, (2.0 - y) / s);
+      if (s < -1e-9) range = std::min(range, (-2.0 - y) / s);
+      log << ' ' << range;
+    }
+    log << ' ' << x << ' ' << y << " 0 " << x << ' ' << y << " 0 " << i << " host " << i << '\n';
+  }
+  return log.str();
+}
+
+TEST(CliTest, SlamEvalRunsInALeanProcess) {
+  // asl links libtorch (~160 MiB resident before main); slam-eval hands over to asl-slam, so
+  // the peak memory it reports is the filter's
+  const TempDir dir;
+  dir.Write("room.log", SquareRoomLog());
+  const Result r = RunAsl({"slam-eval", "--log", "room.log", "--json"}, dir.path());
+  ASSERT_TRUE(r.exited);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json out = nlohmann::json::parse(r.out);
+  EXPECT_EQ(out.at("processed_scans").get<int>(), 20);
+  EXPECT_LT(out.at("ate_rmse_m").get<double>(), 0.05);
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+  EXPECT_LT(out.at("peak_rss_mb").get<double>(), 100.0);
+#endif
 }
 
 TEST(CliTest, UnknownCommand) {
