@@ -8,6 +8,9 @@
 #include <QTemporaryDir>
 #include <cstdio>
 #include <cstring>
+#include <functional>
+#include <utility>
+#include <vector>
 
 #include "app/gui/about.h"
 #ifdef ASL_GUI_LIVE
@@ -106,13 +109,38 @@ int main(int argc, char** argv) {
     probe.start();
     qint64 first_data_ms = -1;
     int paints_at_first_data[4] = {0, 0, 0, 0};
+    // the gaps between ticks that brought new data, each with the update in progress
+    int seen_data_ticks = 0;
+    qint64 last_data_ms = -1;
+    std::vector<std::pair<qint64, size_t>> gaps_ms;
     while (!finished) {
       QApplication::processEvents(QEventLoop::WaitForMoreEvents, 100);
       if (first_data_ms < 0 && !train->live_plot()->series().at(0).points.empty()) {
         first_data_ms = clock.elapsed();
         for (int i = 0; i < 4; ++i) paints_at_first_data[i] = plots[i]->paint_count();
       }
+      if (train->data_ticks() != seen_data_ticks) {
+        seen_data_ticks = train->data_ticks();
+        const qint64 now = clock.elapsed();
+        if (last_data_ms >= 0) {
+          gaps_ms.emplace_back(now - last_data_ms,
+                               train->loss_plot()->series().at(0).points.size());
+        }
+        last_data_ms = now;
+      }
     }
+    std::sort(gaps_ms.begin(), gaps_ms.end(), std::greater<>());
+    const auto count_over = [&](qint64 limit_ms) {
+      return std::count_if(gaps_ms.begin(), gaps_ms.end(),
+                           [&](const auto& gap) { return gap.first > limit_ms; });
+    };
+    std::printf("{\"gaps_over_100ms\": %ld, \"gaps_over_200ms\": %ld, \"longest_gaps_ms\": [",
+                static_cast<long>(count_over(100)), static_cast<long>(count_over(200)));
+    for (size_t i = 0; i < std::min<size_t>(5, gaps_ms.size()); ++i) {
+      std::printf("%s[%lld, %zu]", i ? ", " : "", static_cast<long long>(gaps_ms[i].first),
+                  gaps_ms[i].second);
+    }
+    std::printf("]}\n");
     const double seconds = clock.elapsed() / 1000.0;
     const double data_seconds = first_data_ms < 0 ? 0.0 : seconds - first_data_ms / 1000.0;
     const auto rate = [&](int i) {
