@@ -2,7 +2,9 @@
 # Regenerates the runs, evaluations and figures of docs/RESULTS.md. Usage:
 #   bench/results/reproduce.sh BUILD_DIR OUT_DIR [stage...]
 # BUILD_DIR holds app/asl and app/asl-figures (e.g. build/release); stages, in order (default
-# all): train-simple ppo-simple d3qn-simple conv-simple finetune-complex scratch-complex eval explore figures export.
+# all): train-simple ppo-simple d3qn-simple conv-simple finetune-complex scratch-complex eval explore figures export;
+# budget-simple (RPPO and PPO for 2M steps, ~26 minutes each on a quiet 2-core machine, with
+# the checkpoints of updates 990 and 1480 kept) and finetune-freeze are run only when named.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
 # stopped training resumes with the same command (--resume).
@@ -22,6 +24,17 @@ obs=(--depth --state)
 steps=1000000      # training budget on simple.json and from scratch on complex.json
 table2_steps=512000  # the common budget of Table 2: 500 updates of 1,024 steps (RPPO: its checkpoint then)
 finetune_steps=500000
+budget_steps=2000000  # the 30-minute budget of issue 5 at the quiet-machine rate (~1,300 steps/s)
+
+keep_checkpoints() {  # keep_checkpoints RUN UPDATE...: copies the checkpoint written at each UPDATE
+  local run=$1; shift
+  for update in "$@"; do
+    while ! grep -q "^$((update + 1))," "$out/$run/updates.csv" 2>/dev/null; do
+      cp "$out/$run/checkpoint.ckpt" "$out/$run/checkpoint_u$update.ckpt" 2>/dev/null || true
+      sleep 1
+    done
+  done
+}
 
 train() {  # train NAME ARGS...: resumes NAME if it was stopped
   local name=$1; shift
@@ -49,6 +62,23 @@ for stage in "${stages[@]}"; do
       train simple-conv train --world "$worlds/simple.json" --algo conv "${obs[@]}" --steps $table2_steps --seed 1 ;;
     finetune-complex)
       train complex-finetune finetune --from "$out/simple-rppo/checkpoint.ckpt" --world "$worlds/complex.json" "${obs[@]}" --steps $finetune_steps --seed 1 ;;
+    budget-simple)
+      for algo in rppo ppo; do
+        keep_checkpoints simple-$algo-2m 990 1480 &
+        snapshot=$!
+        train simple-$algo-2m train --world "$worlds/simple.json" --algo $algo "${obs[@]}" --steps $budget_steps --seed 1
+        wait $snapshot
+        for ckpt in checkpoint_u990 checkpoint_u1480 checkpoint; do
+          "$asl" eval --policy "$out/simple-$algo-2m/$ckpt.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_simple-$algo-2m_$ckpt.json"
+        done
+      done
+      "$figures" curves --out "$out/budget_returns.png" --title "Episode return on simple.json, 2M steps" --window 100 \
+        "$out/simple-rppo-2m=RPPO" "$out/simple-ppo-2m=PPO"
+      "$figures" curves --out "$out/budget_collisions.png" --title "Collision share on simple.json, 2M steps" --y collision --window 100 \
+        "$out/simple-rppo-2m=RPPO" "$out/simple-ppo-2m=PPO" ;;
+    finetune-freeze)
+      train complex-finetune-f100 finetune --from "$out/simple-rppo/checkpoint.ckpt" --freeze-trunk 100 --world "$worlds/complex.json" --steps $finetune_steps --seed 1
+      "$asl" eval --policy "$out/complex-finetune-f100/checkpoint.ckpt" --world "$worlds/complex.json" --episodes 20 --json > "$out/eval_complex-finetune-f100.json" ;;
     scratch-complex)
       train complex-scratch train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --steps $finetune_steps --seed 1 ;;
     eval)
