@@ -13,7 +13,8 @@
 # Prints, per sanitizer, the tests run and failed, the sanitizer reports found in the test
 # logs (unsuppressed: each one also fails its test) and the build and test minutes; exits
 # non-zero on any failure or report. Suppressions, only for frames entirely inside uninstrumented
-# third-party libraries, are in scripts/sanitizers/. Takes long (a full instrumented build):
+# third-party libraries, are in scripts/sanitizers/ (TSan: called_from_lib for Qt and GLib; what
+# that covers and its limit are in tsan.supp and docs/reliability.md). Takes long (a full instrumented build):
 # run it under `nice -n 5` on a shared machine; ASL_JOBS sets the build parallelism, ASL_TEST_JOBS
 # the tests run at once (both default 2).
 # Not part of scripts/test.sh (CI time budget).
