@@ -188,17 +188,18 @@ int main(int argc, char** argv) {
       document->Load(parser.value(world_option));
       asl::app::SelectShowcaseItem(window);
 #ifdef ASL_GUI_LIVE
-      // the live panels with content: 6 simulated seconds of teleop (a gentle left curve),
-      // as fast as possible
+      // the live panels with content: 5 simulated seconds of teleop (a gentle left curve), in
+      // real time so that the session stops where the panels show it (as fast as possible,
+      // it would run on for many seconds before the stop took effect)
       asl::app::LiveOptions live_options;
-      live_options.real_time = false;
+      live_options.real_time = true;
       new asl::app::TrainController(&window);
       auto* live = new asl::app::LiveController(&window, live_options);
       if (live->StartSession(QString())) {
         live->SetTeleopCommand(0.25, 0.35);
         QElapsedTimer waited;
         waited.start();
-        while ((live->latest_frame() == nullptr || live->latest_frame()->time_s < 6.0) &&
+        while ((live->latest_frame() == nullptr || live->latest_frame()->time_s < 5.0) &&
                waited.elapsed() < 120000) {
           QApplication::processEvents(QEventLoop::AllEvents, 50);
         }
