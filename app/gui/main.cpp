@@ -7,10 +7,13 @@
 #include <QFileInfo>
 #include <QTemporaryDir>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 #include "app/gui/about.h"
 #ifdef ASL_GUI_LIVE
@@ -47,6 +50,16 @@ void UseOffscreenForScreenshots(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // libtorch's OpenMP runtime (libgomp) reads OMP_WAIT_POLICY once, when it is loaded, before
+  // main. Its default lets idle OpenMP threads spin, and in this process (GUI thread, trainer,
+  // env workers on 2 cores) the spinning starved the others: training from the GUI ran at 500
+  // env steps/s against 770 with the passive policy, and the plots got new data on 8 against
+  // 13.5 timer ticks per second (docs/BENCHMARKS.md, GUI). So unless the user chose a policy,
+  // asl-studio restarts itself once with the passive one (if the restart fails, it goes on).
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);
+  }
   UseOffscreenForScreenshots(argc, argv);
   QApplication application(argc, argv);
   QApplication::setApplicationName("Active SLAM Studio");
