@@ -59,40 +59,16 @@ void TrainingWorker::SetPaused(bool paused) {
   }
 }
 
-std::vector<TrainingStep> TrainingWorker::TakeLiveSteps() {
-  std::vector<TrainingStep> steps;
-  std::lock_guard<std::mutex> lock(live_mutex_);
-  steps.swap(live_steps_);
-  return steps;
-}
-
-std::vector<rl::GradientStepStats> TrainingWorker::TakeGradientSteps() {
-  std::vector<rl::GradientStepStats> steps;
-  std::lock_guard<std::mutex> lock(live_mutex_);
-  steps.swap(gradient_steps_);
-  return steps;
-}
-
-std::vector<rl::EpisodeStats> TrainingWorker::TakeEpisodes() {
-  std::vector<rl::EpisodeStats> episodes;
-  std::lock_guard<std::mutex> lock(live_mutex_);
-  episodes.swap(episodes_);
-  return episodes;
-}
-
-std::vector<rl::UpdateStats> TrainingWorker::TakeUpdates() {
-  std::vector<rl::UpdateStats> updates;
-  std::lock_guard<std::mutex> lock(live_mutex_);
-  updates.swap(updates_);
-  return updates;
-}
-
-TrainingOutcome TrainingWorker::outcome() {
-  std::lock_guard<std::mutex> lock(live_mutex_);
-  return outcome_;
-}
-
 namespace {
+
+// Everything queued so far, leaving the queue empty, under the lock that guards it.
+template <typename T>
+std::vector<T> TakeAll(std::mutex& mutex, std::vector<T>& queue) {
+  std::vector<T> taken;
+  std::lock_guard<std::mutex> lock(mutex);
+  taken.swap(queue);
+  return taken;
+}
 
 // Appends to a live trace that nobody may be collecting: beyond `max_size` the older half goes.
 template <typename T>
@@ -102,6 +78,27 @@ void AppendBounded(std::vector<T>& trace, const T& item, size_t max_size) {
 }
 
 }  // namespace
+
+std::vector<TrainingStep> TrainingWorker::TakeLiveSteps() {
+  return TakeAll(live_mutex_, live_steps_);
+}
+
+std::vector<rl::GradientStepStats> TrainingWorker::TakeGradientSteps() {
+  return TakeAll(live_mutex_, gradient_steps_);
+}
+
+std::vector<rl::EpisodeStats> TrainingWorker::TakeEpisodes() {
+  return TakeAll(live_mutex_, episodes_);
+}
+
+std::vector<rl::UpdateStats> TrainingWorker::TakeUpdates() {
+  return TakeAll(live_mutex_, updates_);
+}
+
+TrainingOutcome TrainingWorker::outcome() {
+  std::lock_guard<std::mutex> lock(live_mutex_);
+  return outcome_;
+}
 
 void TrainingWorker::Run() {
   try {

@@ -5,6 +5,7 @@
 # all): train-simple ppo-simple d3qn-simple conv-simple finetune-complex scratch-complex eval explore figures export;
 # budget-simple (RPPO and PPO for 2M steps, ~26 minutes each on a quiet 2-core machine, with
 # the checkpoints of updates 990 and 1480 kept) and finetune-freeze are run only when named.
+# The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
 # stopped training resumes with the same command (--resume).
@@ -101,10 +102,15 @@ for stage in "${stages[@]}"; do
         "$out/simple-rppo=RPPO" "$out/simple-ppo=PPO" "$out/simple-d3qn=D3QN"
       "$figures" curves --out "$out/fig13_avg_reward.png" --title "Average instantaneous reward on simple.json" --y avg_reward --window 100 --max-x $table2_steps \
         "$out/simple-rppo=RPPO" "$out/simple-ppo=PPO" "$out/simple-d3qn=D3QN"
-      "$figures" curves --out "$out/transfer_returns.png" --title "complex.json: fine-tuned from simple.json vs from scratch" --window 100 \
-        "$out/complex-finetune=RPPO fine-tuned" "$out/complex-scratch=RPPO from scratch"
+      "$figures" curves --out "$out/rppo_simple_return.png" --window 100 "$out/simple-rppo=RPPO"
+      "$figures" curves --out "$out/rppo_simple_collision.png" --y collision --window 100 "$out/simple-rppo=RPPO"
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_complex_$y.png" --title "complex.json: fine-tuned from simple.json vs from scratch" --y $y --window 100 \
+          "$out/complex-finetune=RPPO fine-tuned" "$out/complex-scratch=RPPO from scratch"
+      done
       for world in simple complex unknown; do
-        "$figures" velocities --out "$out/velocities_$world.png" --title "Velocities, $world.json" "$out/explore_$world"
+        "$figures" velocities --out "$out/explore_${world}_velocities.png" --title "Velocities, $world.json" "$out/explore_$world"
+        cp "$out/explore_$world/map.png" "$out/explore_${world}_map.png"
       done ;;
     export)
       # the shipped policy: the fine-tuned network without its optimiser state

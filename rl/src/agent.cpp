@@ -56,8 +56,8 @@ struct Agent::Impl {
 
   // The parameters and the Adam state, copied: what an update restores after a blow-up.
   struct Saved {
-    std::vector<torch::Tensor> params, adam_m, adam_v;
-    std::vector<int64_t> adam_steps;
+    std::vector<torch::Tensor> params;
+    AdamState adam;
   };
 
   Saved Save() const {
@@ -65,10 +65,10 @@ struct Agent::Impl {
     Saved saved;
     for (size_t i = 0; i < params.size(); ++i) {
       saved.params.push_back(params[i].detach().clone());
-      saved.adam_m.push_back(adam.m[i].clone());
-      saved.adam_v.push_back(adam.v[i].clone());
+      saved.adam.m.push_back(adam.m[i].clone());
+      saved.adam.v.push_back(adam.v[i].clone());
     }
-    saved.adam_steps = adam.steps;
+    saved.adam.steps = adam.steps;
     return saved;
   }
 
@@ -77,11 +77,11 @@ struct Agent::Impl {
     torch::NoGradGuard no_grad;
     for (size_t i = 0; i < params.size(); ++i) {
       params[i].copy_(saved.params[i]);
-      adam.m[i].copy_(saved.adam_m[i]);
-      adam.v[i].copy_(saved.adam_v[i]);
+      adam.m[i].copy_(saved.adam.m[i]);
+      adam.v[i].copy_(saved.adam.v[i]);
       if (params[i].grad().defined()) params[i].mutable_grad().zero_();
     }
-    adam.steps = saved.adam_steps;
+    adam.steps = saved.adam.steps;
   }
 
   void AdamStep(double learning_rate, bool freeze_trunk) {
