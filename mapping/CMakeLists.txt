@@ -2,6 +2,7 @@
 # log readers, metrics. Its inputs are its own plain structs (mapping/sensor_data.h).
 add_library(mapping STATIC
   src/carmen_log.cpp
+  src/frontier.cpp
   src/gmapping.cpp
   src/map_io.cpp
   src/metrics.cpp

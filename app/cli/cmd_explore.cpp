@@ -1,5 +1,6 @@
-// asl explore: Active SLAM end to end. The policy drives from its camera; the lidar and the
-// odometry feed the SLAM; the map, trajectories, velocities and metrics are written.
+// asl explore: Active SLAM end to end. The policy drives from its camera (steered towards the
+// nearest frontier of the SLAM map unless --guidance none); the lidar and the odometry feed the
+// SLAM; the map, trajectories, velocities and metrics are written.
 #include <cstdio>
 #include <filesystem>
 
@@ -27,6 +28,11 @@ int RunExplore(Arguments& arguments) {
   options.slam.particles =
       static_cast<int>(arguments.Integer("--particles", options.slam.particles));
   options.coverage_patience_s = arguments.Number("--patience", options.coverage_patience_s);
+  const std::string guidance = arguments.Optional("--guidance").value_or("frontier");
+  if (guidance != "frontier" && guidance != "none") {
+    throw InputError("asl explore: --guidance must be frontier or none, not '" + guidance + "'");
+  }
+  options.guidance.enabled = guidance == "frontier";
 
   std::unique_ptr<rl::Policy> policy = rl::Policy::Load(policy_path);
   options.env = rl::EnvOptionsForPolicy(*policy, policy_path);
@@ -75,7 +81,11 @@ const bool registered = RegisterCommand({
             "  --patience S             stop when coverage grew < 0.5% in S seconds (default 60)\n"
             "  --seed S                 spawn, obstacles, noise (default 1)\n"
             "  --particles N            SLAM particles (default 80, the Turtlebot preset)\n"
-            "  --stochastic             sample actions (default: mean actions)\n") +
+            "  --stochastic             sample actions (default: mean actions)\n"
+            "  --guidance frontier|none frontier (default): a planner on the SLAM map steers to\n"
+            "                           the nearest unmapped space, the policy drives near\n"
+            "                           obstacles; none: the policy alone (the paper's "
+            "setting)\n") +
         kEnvFlagsUsage + "  --json                   print the metrics as JSON\n",
     .run = RunExplore,
 });

@@ -36,7 +36,9 @@ const char* const kTrainUsage =
     "  --checkpoint-every N     updates between checkpoints (default 10)\n"
     "  --actor-threads N        threads stepping the envs (default 2; --config, resume: theirs)\n"
     "  --learner-threads N      torch threads in updates (default 2; --config, resume: theirs)\n"
-    "  --config FILE            trainer options as JSON (see rl/options.h), strict\n";
+    "  --config FILE            trainer options as JSON (see rl/options.h), strict\n"
+    "  --action-bound C         weight of the penalty on action means beyond the clip range\n"
+    "                           (ppo.action_bound_coef; default 0: the paper's loss)\n";
 
 const char* const kFinetuneExtraUsage =
     "  --from CKPT              source checkpoint (e.g. runs/simple/checkpoint.ckpt)\n"
@@ -117,6 +119,13 @@ int RunTraining(Arguments& arguments, bool finetune) {
       static_cast<int>(arguments.Integer("--learner-threads", run.trainer.learner_threads));
   run.trainer.checkpoint_every_updates = static_cast<int>(
       arguments.Integer("--checkpoint-every", run.trainer.checkpoint_every_updates));
+  const double action_bound = arguments.Number("--action-bound", run.trainer.ppo.action_bound_coef);
+  if (have_run && action_bound != run.trainer.ppo.action_bound_coef) {
+    throw InputError("asl " + arguments.command() + ": " + out.string() + " was started with " +
+                     "--action-bound " + nlohmann::json(run.trainer.ppo.action_bound_coef).dump() +
+                     "; drop --action-bound to resume it, or start a new --out");
+  }
+  run.trainer.ppo.action_bound_coef = action_bound;
   run.trainer.run_dir = out.string();
   run.trainer.resume = resume;
 

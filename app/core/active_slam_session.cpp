@@ -31,6 +31,9 @@ mapping::Pose2 PlanarMount(const Eigen::Isometry3d& X_BL) {
   return {X_BL.translation().x(), X_BL.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
 }
 
+// An action component as the env applies it: clipped to [-1, 1], non-finite as 0.
+double ClipAction(float a) { return std::isfinite(a) ? std::clamp(double(a), -1.0, 1.0) : 0.0; }
+
 }  // namespace
 
 ActiveSlamSession::ActiveSlamSession(const sim::WorldSpec& world, const sim::RobotModel& robot,
@@ -40,6 +43,22 @@ ActiveSlamSession::ActiveSlamSession(const sim::WorldSpec& world, const sim::Rob
   ThrowUnless(options_.max_time_s > 0.0, "active SLAM options: max_time_s must be > 0");
   ThrowUnless(options_.coverage_check_period_s > 0.0 && options_.coverage_patience_s > 0.0,
               "active SLAM options: coverage_check_period_s and coverage_patience_s must be > 0");
+  const FrontierGuidanceOptions& g = options_.guidance;
+  ThrowUnless(g.replan_period_s > 0.0 && std::isfinite(g.replan_period_s),
+              "active SLAM options: guidance.replan_period_s must be > 0 (s)");
+  ThrowUnless(g.frontier_reached_m >= 0.0 && std::isfinite(g.frontier_reached_m) &&
+                  g.shield_horizon_s > 0.0 && std::isfinite(g.shield_horizon_s) &&
+                  g.shield_margin_m >= 0.0 && g.shield_obstacle_speed_mps >= 0.0 &&
+                  g.shield_obstacle_horizon_s >= 0.0,
+              "active SLAM options: guidance needs frontier_reached_m >= 0, shield_horizon_s > 0 "
+              "and shield_margin_m, shield_obstacle_speed_mps, shield_obstacle_horizon_s >= 0");
+  ThrowUnless(g.heading_gain > 0.0 && std::isfinite(g.heading_gain),
+              "active SLAM options: guidance.heading_gain must be > 0 (1/s)");
+  ThrowUnless(g.policy_near_m >= 0.0 && g.policy_far_m > g.policy_near_m &&
+                  std::isfinite(g.policy_far_m) && g.lane_margin_m >= 0.0 &&
+                  g.policy_all_around_m >= 0.0,
+              "active SLAM options: guidance needs 0 <= policy_near_m < policy_far_m, "
+              "lane_margin_m >= 0 and policy_all_around_m >= 0 (m)");
 
   // a session is one long run: no episode ends, no time limit of its own besides max_time_s
   options_.env.end_episode_on_collision = false;
@@ -95,6 +114,7 @@ ActiveSlamSession::ActiveSlamSession(const sim::WorldSpec& world, const sim::Rob
   truth_options.resolution_m = options_.slam.delta_m;
   truth_options.scan_height_m = lidar_->height_m();
   truth_options.robot_radius_m = robot.footprint_radius_m;
+  robot_radius_m_ = robot.footprint_radius_m;
   const sim::Pose2 spawn = env_->simulator().robot_pose();
   truth_options.spawn_m = Eigen::Vector2d(spawn.x, spawn.y);
   truth_ = sim::ComputeGroundTruth(world, truth_options);
@@ -106,9 +126,138 @@ ActiveSlamSession::~ActiveSlamSession() = default;
 
 ActiveSlamStep ActiveSlamSession::Step() {
   ASL_DEMAND(policy_ != nullptr);
-  const rl::Action action =
-      policy_->Act(observation_, options_.stochastic ? &action_rng_ : nullptr);
-  return Advance(action);
+  rl::Action action = policy_->Act(observation_, options_.stochastic ? &action_rng_ : nullptr);
+  last_shielded_ = false;
+  const double policy_share = options_.guidance.enabled ? Guide(action) : 1.0;
+  return Advance(action, policy_share, last_shielded_);
+}
+
+double ActiveSlamSession::Guide(rl::Action& action) {
+  const FrontierGuidanceOptions& g = options_.guidance;
+  const double now = env_->simulator().time_s();
+  // the SLAM's estimate of the robot: the best particle's pose, in the map's frame
+  const std::vector<mapping::Pose2> particles = slam_->ParticlePoses();
+  if (particles.empty()) return 1.0;
+  const mapping::Pose2 pose = particles[size_t(slam_->BestParticleIndex())];
+  if (now >= next_replan_s_) {
+    next_replan_s_ = now + g.replan_period_s;
+    const mapping::TrinaryMap map = mapping::ToTrinaryMap(slam_->Snapshot());
+    const Eigen::Vector2d robot_m(pose.x, pose.y);
+    frontier_ = mapping::GuideToFrontier(map, robot_m, g.frontier, given_up_frontiers_);
+    // reached but still there: give it up and head for the next one
+    for (int attempt = 0;
+         frontier_.found && frontier_.path_length_m < g.frontier_reached_m && attempt < 8;
+         ++attempt) {
+      given_up_frontiers_.push_back(frontier_.waypoint_m);
+      frontier_ = mapping::GuideToFrontier(map, robot_m, g.frontier, given_up_frontiers_);
+    }
+    explored_ = !frontier_.found;
+  }
+  // the lidar's returns in the robot's frame; how far the robot can drive straight on, and
+  // how close anything is
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(scan_.ranges_m.size());
+  double ahead = std::numeric_limits<double>::infinity();
+  double around = std::numeric_limits<double>::infinity();
+  const mapping::Pose2& mount = options_.slam.X_RL;
+  const double lane = robot_radius_m_ + g.lane_margin_m;
+  for (int i = 0; i < static_cast<int>(scan_.ranges_m.size()); ++i) {
+    if (!scan_.IsValid(i)) continue;
+    const double r = scan_.ranges_m[size_t(i)];
+    const double a = mount.theta + scan_.Angle(i);
+    const Eigen::Vector2d p(mount.x + r * std::cos(a), mount.y + r * std::sin(a));
+    points.push_back(p);
+    around = std::min(around, p.norm() - robot_radius_m_);
+    if (p.x() > 0.0 && std::abs(p.y()) < lane) ahead = std::min(ahead, p.x() - robot_radius_m_);
+  }
+  if (!frontier_.found) {
+    last_shielded_ = g.shield && Shield(points, action);
+    return 1.0;
+  }
+
+  double share =
+      std::clamp((g.policy_far_m - ahead) / (g.policy_far_m - g.policy_near_m), 0.0, 1.0);
+  if (around < g.policy_all_around_m) share = 1.0;
+
+  // the guide: turn towards the waypoint, slow down while the heading is far off
+  const double error = std::remainder(
+      std::atan2(frontier_.waypoint_m.y() - pose.y, frontier_.waypoint_m.x() - pose.x) - pose.theta,
+      2.0 * M_PI);
+  const rl::ExplorationEnvOptions& o = env_->options();
+  const double guide_omega =
+      std::clamp(g.heading_gain * error / std::max(o.omega_scale_radps, 1e-9), -1.0, 1.0);
+  const double guide_v = std::clamp(2.0 * std::cos(error) - 1.0, -1.0, 1.0);
+  action.continuous[0] =
+      static_cast<float>(share * ClipAction(action.continuous[0]) + (1.0 - share) * guide_v);
+  action.continuous[1] =
+      static_cast<float>(share * ClipAction(action.continuous[1]) + (1.0 - share) * guide_omega);
+  last_shielded_ = g.shield && Shield(points, action);
+  return share;
+}
+
+bool ActiveSlamSession::Shield(const std::vector<Eigen::Vector2d>& points,
+                               rl::Action& action) const {
+  const FrontierGuidanceOptions& g = options_.guidance;
+  const rl::ExplorationEnvOptions& o = env_->options();
+  const double v_min = o.v_center_mps - o.v_half_range_mps;
+  const double v_max = o.v_center_mps + o.v_half_range_mps;
+  const double omega_max = o.omega_scale_radps;
+  const double v_want = o.v_center_mps + o.v_half_range_mps * ClipAction(action.continuous[0]);
+  const double omega_want = omega_max * ClipAction(action.continuous[1]);
+  const double keep_out = robot_radius_m_ + g.shield_margin_m;
+  constexpr double kDt = 0.1;  // s between the checked poses of an arc (≤ 5 cm apart)
+  // the smallest distance (m) from the robot's centre to a return along the arc of (v, ω),
+  // less how far a moving obstacle could have come by then
+  const auto room = [&](double v, double omega) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (double t = kDt; t <= g.shield_horizon_s + 1e-9; t += kDt) {
+      const Eigen::Vector2d c = std::abs(omega) < 1e-6
+                                    ? Eigen::Vector2d(v * t, 0.0)
+                                    : Eigen::Vector2d(v / omega * std::sin(omega * t),
+                                                      v / omega * (1.0 - std::cos(omega * t)));
+      // the room left at t, beyond what an approaching obstacle could have closed by then
+      const double closing = g.shield_obstacle_speed_mps * std::min(t, g.shield_obstacle_horizon_s);
+      for (const Eigen::Vector2d& p : points) {
+        nearest = std::min(nearest, (p - c).norm() - closing);
+      }
+      if (nearest <= keep_out) return nearest;
+    }
+    return nearest;
+  };
+  if (room(v_want, omega_want) > keep_out) return false;
+
+  constexpr int kSpeeds = 5, kTurns = 15;
+  double best_cost = std::numeric_limits<double>::infinity(), best_v = v_min, best_omega = 0.0;
+  double most_room = -1.0, roomiest_v = v_min, roomiest_omega = 0.0;
+  for (int i = 0; i < kSpeeds; ++i) {
+    const double v = v_min + (v_max - v_min) * i / (kSpeeds - 1);
+    for (int j = 0; j < kTurns; ++j) {
+      const double omega = omega_max * (2.0 * j / (kTurns - 1) - 1.0);
+      const double r = room(v, omega);
+      if (r > most_room) {
+        most_room = r;
+        roomiest_v = v;
+        roomiest_omega = omega;
+      }
+      if (r <= keep_out) continue;
+      // keeping the turn matters more than keeping the speed
+      const double cost = std::pow((v - v_want) / std::max(v_max - v_min, 1e-9), 2) +
+                          2.0 * std::pow((omega - omega_want) / std::max(omega_max, 1e-9), 2);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best_v = v;
+        best_omega = omega;
+      }
+    }
+  }
+  if (!std::isfinite(best_cost)) {
+    best_v = roomiest_v;
+    best_omega = roomiest_omega;
+  }
+  action.continuous[0] =
+      static_cast<float>((best_v - o.v_center_mps) / std::max(o.v_half_range_mps, 1e-9));
+  action.continuous[1] = static_cast<float>(best_omega / std::max(omega_max, 1e-9));
+  return true;
 }
 
 ActiveSlamStep ActiveSlamSession::Step(const sim::VelocityCommand& command) {
@@ -119,10 +268,11 @@ ActiveSlamStep ActiveSlamSession::Step(const sim::VelocityCommand& command) {
   action.continuous = {
       static_cast<float>((command.v_mps - o.v_center_mps) / std::max(o.v_half_range_mps, 1e-9)),
       static_cast<float>(command.omega_radps / std::max(o.omega_scale_radps, 1e-9))};
-  return Advance(action);
+  return Advance(action, 1.0, false);
 }
 
-ActiveSlamStep ActiveSlamSession::Advance(const rl::Action& action) {
+ActiveSlamStep ActiveSlamSession::Advance(const rl::Action& action, double policy_share,
+                                          bool shielded) {
   const rl::StepResult result = env_->Step(action, observation_);
   const sim::Simulator& simulator = env_->simulator();
 
@@ -132,6 +282,8 @@ ActiveSlamStep ActiveSlamSession::Advance(const rl::Action& action) {
   step.odometry = simulator.odometry_pose();
   step.command = {result.info.v_mps, result.info.omega_radps};
   step.collision = result.collision;
+  step.policy_share = policy_share;
+  step.shielded = shielded;
   if (result.collision && !was_colliding_) ++collisions_;
   was_colliding_ = result.collision;
 
@@ -165,6 +317,14 @@ void ActiveSlamSession::CheckStop() {
       }
     }
   }
+  if (stop_reason_.empty() && policy_ != nullptr && options_.guidance.enabled &&
+      options_.guidance.stop_when_explored && explored_ &&
+      now >= options_.guidance.min_time_before_explored_s) {
+    std::ostringstream reason;
+    reason << "explored: no reachable frontier left (" << 100.0 * Score().coverage << "% at " << now
+           << " s)";
+    stop_reason_ = reason.str();
+  }
   if (stop_reason_.empty() && now >= options_.max_time_s - 1e-9) {
     stop_reason_ = "time limit reached";
   }
@@ -184,9 +344,12 @@ nlohmann::json ActiveSlamSession::Metrics() const {
   const size_t n = std::min(estimate.size(), reference.size());
   estimate.resize(n);
   reference.resize(n);
-  double speed_sum = 0.0, distance = 0.0;
+  double speed_sum = 0.0, distance = 0.0, policy_share_sum = 0.0;
+  int shielded = 0;
   for (size_t i = 0; i < steps_.size(); ++i) {
     speed_sum += steps_[i].command.v_mps;
+    policy_share_sum += steps_[i].policy_share;
+    shielded += steps_[i].shielded ? 1 : 0;
     if (i > 0) {
       distance += std::hypot(steps_[i].X_WR.x - steps_[i - 1].X_WR.x,
                              steps_[i].X_WR.y - steps_[i - 1].X_WR.y);
@@ -217,6 +380,11 @@ nlohmann::json ActiveSlamSession::Metrics() const {
       {"mean_speed", steps_.empty() ? 0.0 : speed_sum / steps_.size()},
       {"distance_m", distance},
       {"scans_processed", slam_->processed_scans()},
+      {"guidance", policy_ == nullptr          ? "teleop"
+                   : options_.guidance.enabled ? "frontier"
+                                               : "none"},
+      {"policy_share", steps_.empty() ? 1.0 : policy_share_sum / steps_.size()},
+      {"shielded_steps", shielded},
       {"stop_reason", stop_reason_},
   };
 }
@@ -237,10 +405,11 @@ void ActiveSlamSession::WriteOutputs(const std::filesystem::path& folder) const 
                               folder / "trajectory_estimated.csv");
   mapping::WriteTrajectoryCsv(truth, scan_times_s_, folder / "trajectory_true.csv");
   std::ostringstream velocities;
-  velocities << "time_s,v_mps,omega_radps,collision\n";
+  velocities << "time_s,v_mps,omega_radps,collision,policy_share,shielded\n";
   for (const ActiveSlamStep& step : steps_) {
     velocities << step.time_s << ',' << step.command.v_mps << ',' << step.command.omega_radps << ','
-               << (step.collision ? 1 : 0) << '\n';
+               << (step.collision ? 1 : 0) << ',' << step.policy_share << ','
+               << (step.shielded ? 1 : 0) << '\n';
   }
   WriteFileAtomically(folder / "velocities.csv", velocities.str());
   WriteFileAtomically(folder / "metrics.json", Metrics().dump(2) + "\n");

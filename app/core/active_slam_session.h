@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/core/map_scoring.h"
+#include "mapping/frontier.h"
 #include "mapping/gmapping.h"
 #include "rl/exploration_env.h"
 #include "rl/policy.h"
@@ -22,6 +23,48 @@
 /// the `asl explore` command and the GUI's worker share it.
 
 namespace asl::app {
+
+/// The hybrid of Active SLAM: a frontier planner on the SLAM's own map (mapping/frontier.h)
+/// steers towards the nearest unmapped space, and the policy takes over as obstacles come
+/// near. The policy alone is trained for fast collision-free driving (the paper's reward) and
+/// has no notion of what is mapped, so on its own it settles into loops; the planner alone
+/// knows nothing of moving obstacles or of what the lidar misses. Everything it uses is the
+/// robot's own: the SLAM's map and pose estimate and the latest lidar scan, never the truth.
+struct FrontierGuidanceOptions {
+  bool enabled = true;                ///< false: the policy alone drives (the paper's setting)
+  mapping::FrontierOptions frontier;  ///< clearance, lookahead, minimum frontier size
+  double replan_period_s = 1.0;       ///< the frontier path is recomputed this often (s)
+  /// A frontier the robot got this close to (m) without it going away cannot be seen past (an
+  /// unknown cell behind a grazing wall, say): it is given up (FrontierOptions::exclusion_radius_m
+  /// around it), or the robot would circle it.
+  double frontier_reached_m = 0.35;
+  /// The guide's turn rate is gain × heading error to the waypoint (1/s), within ω's range.
+  double heading_gain = 1.5;
+  /// The policy's share of the action grows linearly from 0 to 1 as the free distance ahead
+  /// (lidar returns inside a lane as wide as the robot plus `lane_margin_m` on each side, from
+  /// the robot's front) falls from `policy_far_m` to `policy_near_m` (m); and it is 1 whenever
+  /// any return is within `policy_all_around_m` of the robot's edge (m).
+  double policy_far_m = 0.6;
+  double policy_near_m = 0.3;
+  double lane_margin_m = 0.0;
+  double policy_all_around_m = 0.15;
+  /// A safety shield on the blended command: it checks the arc the robot would drive in the
+  /// next `shield_horizon_s` (s) against the latest lidar returns, and when the robot would come
+  /// within its radius plus `shield_margin_m` (m) of one, it applies the nearest command (in v
+  /// and ω) whose arc stays clear instead; with none clear, the one that keeps the most room.
+  /// The robot cannot stop (v >= 0.1 m/s) but turns nearly on the spot at that speed.
+  bool shield = true;
+  double shield_horizon_s = 1.5;
+  double shield_margin_m = 0.03;
+  /// Moving obstacles: every return is taken to approach at up to this speed (m/s) for the
+  /// first `shield_obstacle_horizon_s` (s) of the arc, so the room it needs grows by up to
+  /// speed × horizon. unknown.json's pedestrian walks at 0.4 m/s.
+  double shield_obstacle_speed_mps = 0.4;
+  double shield_obstacle_horizon_s = 0.5;
+  /// End the session when no reachable frontier is left ("explored"), after this much time (s).
+  bool stop_when_explored = true;
+  double min_time_before_explored_s = 5.0;
+};
 
 /// Everything tunable of a session.
 struct ActiveSlamOptions {
@@ -37,7 +80,8 @@ struct ActiveSlamOptions {
   double coverage_check_period_s = 5.0;
   double coverage_patience_s = 60.0;
   double min_coverage_gain = 0.005;
-  bool stochastic = false;  ///< sample actions instead of the mean action
+  bool stochastic = false;           ///< sample actions instead of the mean action
+  FrontierGuidanceOptions guidance;  ///< where to go; only while a policy drives
   /// Teleop (a session without a policy): Step(command) drives the simulator directly, with its
   /// command clamp widened from the policy's action range (v ∈ [0.1, 0.5] m/s) to
   /// v ∈ [-teleop_max_reverse_mps, teleop_max_forward_mps], |ω| ≤ teleop_max_omega_radps, so
@@ -56,6 +100,9 @@ struct ActiveSlamStep {
   sim::VelocityCommand command;  ///< applied (v, ω)
   bool collision = false;        ///< touched something during the step
   bool scan_processed = false;   ///< the SLAM updated its particles with this step's scan
+  /// Share of the applied action that was the policy's, [0, 1]; 1 without guidance.
+  double policy_share = 1.0;
+  bool shielded = false;  ///< the safety shield replaced the command
 };
 
 /// One robot exploring one world. Not thread-safe: one thread steps it; others receive copies
@@ -86,6 +133,8 @@ class ActiveSlamSession {
 
   /// The current map scored against the ground truth (a few ms on a 12 × 12 m world).
   MapScore Score() const;
+  /// The frontier the guidance steers to (map frame), as of its last replanning.
+  const mapping::FrontierGuidance& frontier() const { return frontier_; }
   /// The SLAM's best map, trajectory and particles, as a value.
   mapping::MapSnapshot Map() const;
   const sim::GroundTruthGrid& ground_truth() const { return truth_; }
@@ -104,7 +153,13 @@ class ActiveSlamSession {
   void WriteOutputs(const std::filesystem::path& folder) const;
 
  private:
-  ActiveSlamStep Advance(const rl::Action& action);
+  ActiveSlamStep Advance(const rl::Action& action, double policy_share, bool shielded);
+  /// Blends the policy's action with the frontier guide's and applies the shield; returns the
+  /// policy's share of the blend.
+  double Guide(rl::Action& action);
+  /// The shield of FrontierGuidanceOptions on `action`, given the lidar returns in the robot's
+  /// frame (m). Returns whether it changed the action.
+  bool Shield(const std::vector<Eigen::Vector2d>& points, rl::Action& action) const;
   void CheckStop();
 
   ActiveSlamOptions options_;
@@ -122,6 +177,12 @@ class ActiveSlamSession {
   std::vector<double> scan_times_s_;
   std::vector<std::pair<double, double>> coverage_history_;  ///< (time_s, coverage)
   double next_coverage_check_s_ = 0.0;
+  mapping::FrontierGuidance frontier_;
+  std::vector<Eigen::Vector2d> given_up_frontiers_;  ///< map frame (m)
+  double next_replan_s_ = 0.0;
+  double robot_radius_m_ = 0.0;
+  bool last_shielded_ = false;  ///< set by Guide for the step it prepares
+  bool explored_ = false;       ///< the guidance found no reachable frontier at its last replanning
   int collisions_ = 0;
   bool was_colliding_ = false;
   std::string stop_reason_;

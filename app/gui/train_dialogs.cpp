@@ -228,6 +228,8 @@ TrainerSettingsDialog::TrainerSettingsDialog(const rl::TrainerOptions& options, 
       QStringLiteral("value at total_steps"));
   row(QStringLiteral("Entropy coefficient"), AddDouble("entropy_coef", 5),
       QStringLiteral("c₂, weight of the entropy bonus"));
+  row(QStringLiteral("Action bound coefficient"), AddDouble("action_bound_coef", 4),
+      QStringLiteral("penalty on action means beyond ±1; 0: off (the paper)"));
   row(QStringLiteral("Value coefficient"), AddDouble("value_coef", 4),
       QStringLiteral("c₁, weight of the value loss"));
   row(QStringLiteral("Max gradient norm"), AddDouble("max_grad_norm", 4),
@@ -309,6 +311,7 @@ void TrainerSettingsDialog::SetOptions(const rl::TrainerOptions& options) {
   double_field("clip_epsilon")->setValue(p.clip_epsilon);
   double_field("clip_epsilon_final")->setValue(p.clip_epsilon_final);
   double_field("entropy_coef")->setValue(p.entropy_coef);
+  double_field("action_bound_coef")->setValue(p.action_bound_coef);
   double_field("value_coef")->setValue(p.value_coef);
   double_field("max_grad_norm")->setValue(p.max_grad_norm);
   int_field("rollout_length")->setValue(p.rollout_length);
@@ -334,6 +337,7 @@ rl::TrainerOptions TrainerSettingsDialog::options() const {
   p.clip_epsilon = double_field("clip_epsilon")->value();
   p.clip_epsilon_final = double_field("clip_epsilon_final")->value();
   p.entropy_coef = double_field("entropy_coef")->value();
+  p.action_bound_coef = double_field("action_bound_coef")->value();
   p.value_coef = double_field("value_coef")->value();
   p.max_grad_norm = double_field("max_grad_norm")->value();
   p.rollout_length = int_field("rollout_length")->value();

@@ -25,7 +25,7 @@ PpoLossTerms ComputePpoLoss(const torch::Tensor& mean, const torch::Tensor& log_
                             const torch::Tensor& value, const torch::Tensor& actions,
                             const torch::Tensor& old_log_probs, const torch::Tensor& advantages,
                             const torch::Tensor& returns, double clip_epsilon, double value_coef,
-                            double entropy_coef) {
+                            double entropy_coef, double action_bound_coef) {
   PpoLossTerms terms;
   const torch::Tensor log_ratio = GaussianLogProb(mean, log_std, actions) - old_log_probs;
   const torch::Tensor ratio = torch::exp(log_ratio);
@@ -35,7 +35,10 @@ PpoLossTerms ComputePpoLoss(const torch::Tensor& mean, const torch::Tensor& log_
   terms.policy = -torch::min(surrogate, clipped).mean();
   terms.value = (value - returns).pow(2).mean();
   terms.entropy = (log_std + 0.5 * (1.0 + std::log(2.0 * std::numbers::pi))).sum();
-  terms.total = terms.policy + value_coef * terms.value - entropy_coef * terms.entropy;
+  // The env clips actions to [-1, 1]; outside it a mean no longer changes what the robot does.
+  terms.bound = torch::relu(mean.abs() - 1.0).pow(2).sum(-1).mean();
+  terms.total = terms.policy + value_coef * terms.value - entropy_coef * terms.entropy +
+                action_bound_coef * terms.bound;
   {
     torch::NoGradGuard no_grad;
     terms.approx_kl = ((ratio - 1.0) - log_ratio).mean();
@@ -198,7 +201,7 @@ LearnerStats Agent::Update(const RolloutView& r, const UpdateSchedule& schedule,
         ComputePpoLoss(out.mean, im.net->log_std, out.value, actions.index_select(0, index),
                        old_log_probs.index_select(0, index), advantages.index_select(0, index),
                        returns.index_select(0, index), schedule.clip_epsilon, im.ppo.value_coef,
-                       im.ppo.entropy_coef);
+                       im.ppo.entropy_coef, im.ppo.action_bound_coef);
     for (torch::Tensor& p : im.params) {
       if (p.grad().defined()) p.mutable_grad().zero_();
     }

@@ -107,6 +107,8 @@ void Validate(const TrainerOptions& o) {
         p.value_coef);
   Check(p.entropy_coef >= 0 && std::isfinite(p.entropy_coef), "ppo.entropy_coef", "must be >= 0",
         p.entropy_coef);
+  Check(p.action_bound_coef >= 0 && std::isfinite(p.action_bound_coef), "ppo.action_bound_coef",
+        "must be >= 0", p.action_bound_coef);
   Check(p.learning_rate > 0 && p.learning_rate < 1, "ppo.learning_rate", "must be in (0, 1)",
         p.learning_rate);
   Check(p.learning_rate_final > 0 && p.learning_rate_final <= p.learning_rate,
@@ -193,6 +195,7 @@ nlohmann::json ToJson(const TrainerOptions& o) {
         {"clip_epsilon_final", p.clip_epsilon_final},
         {"value_coef", p.value_coef},
         {"entropy_coef", p.entropy_coef},
+        {"action_bound_coef", p.action_bound_coef},
         {"learning_rate", p.learning_rate},
         {"learning_rate_final", p.learning_rate_final},
         {"adam_beta1", p.adam_beta1},
@@ -296,6 +299,7 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
     p.clip_epsilon_final = q.Number("clip_epsilon_final", p.clip_epsilon_final);
     p.value_coef = q.Number("value_coef", p.value_coef);
     p.entropy_coef = q.Number("entropy_coef", p.entropy_coef);
+    p.action_bound_coef = q.Number("action_bound_coef", p.action_bound_coef);
     p.learning_rate = q.Number("learning_rate", p.learning_rate);
     p.learning_rate_final = q.Number("learning_rate_final", p.learning_rate_final);
     p.adam_beta1 = q.Number("adam_beta1", p.adam_beta1);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "mapping/map_io.h"
+#include "rl/exploration_run.h"
 #include "sim/world_io.h"
 
 namespace asl::app {
@@ -14,6 +15,19 @@ namespace {
 
 const std::filesystem::path kSimpleWorld =
     std::filesystem::path(ASL_SOURCE_DIR) / "assets/worlds/simple.json";
+const std::filesystem::path kUnknownWorld =
+    std::filesystem::path(ASL_SOURCE_DIR) / "assets/worlds/unknown.json";
+const std::filesystem::path kShippedPolicy =
+    std::filesystem::path(ASL_SOURCE_DIR) / "assets/policies/rppo_simple_to_complex.ckpt";
+
+// A session in unknown.json driven by the shipped policy, as `asl explore` sets it up.
+std::unique_ptr<ActiveSlamSession> ShippedPolicySession(ActiveSlamOptions options) {
+  static const sim::WorldSpec world = sim::LoadWorld(kUnknownWorld);
+  static const sim::RobotModel robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
+  std::unique_ptr<rl::Policy> policy = rl::Policy::Load(kShippedPolicy);
+  options.env = rl::EnvOptionsForPolicy(*policy, kShippedPolicy);
+  return std::make_unique<ActiveSlamSession>(world, robot, std::move(policy), options);
+}
 
 // Steers towards `target` (m): turn in place-ish when the heading is off, else drive.
 sim::VelocityCommand Steer(const sim::Pose2& pose, const Eigen::Vector2d& target) {
@@ -121,6 +135,43 @@ TEST(ActiveSlamSessionTest, TeleopCanStandStillAndReverse) {
   const ActiveSlamStep fast = session.Step(sim::VelocityCommand{-5.0, 9.0});
   EXPECT_NEAR(fast.command.v_mps, -options.teleop_max_reverse_mps, 1e-6);
   EXPECT_NEAR(fast.command.omega_radps, options.teleop_max_omega_radps, 1e-6);
+}
+
+// The hybrid (frontier planner on the SLAM map, policy near obstacles, shield) explores the
+// unknown world: the bounds (coverage >= 90 %, IoU >= 0.8, no collision in 5 minutes),
+// and it ends because nothing reachable is left unmapped.
+TEST(ActiveSlamSessionTest, FrontierGuidanceMapsTheUnknownWorld) {
+  ActiveSlamOptions options;
+  options.seed = 2;
+  const auto session = ShippedPolicySession(options);
+  while (!session->done()) session->Step();
+  const nlohmann::json metrics = session->Metrics();
+  std::printf("%s\n", metrics.dump().c_str());
+  EXPECT_GE(metrics["coverage"].get<double>(), 0.9) << metrics.dump();
+  EXPECT_GE(metrics["map_iou"].get<double>(), 0.8) << metrics.dump();
+  EXPECT_EQ(metrics["collisions"].get<int>(), 0) << metrics.dump();
+  EXPECT_LE(metrics["simulated_s"].get<double>(), 300.0);
+  EXPECT_EQ(session->stop_reason().rfind("explored", 0), 0u) << session->stop_reason();
+  EXPECT_EQ(metrics["guidance"], "frontier");
+}
+
+// The policy alone (the paper's setting) maps much less of it in the same minute.
+TEST(ActiveSlamSessionTest, ThePolicyAloneCoversLessInTheSameTime) {
+  ActiveSlamOptions options;
+  options.seed = 2;
+  options.max_time_s = 60.0;
+  options.guidance.stop_when_explored = false;
+  const auto guided = ShippedPolicySession(options);
+  options.guidance.enabled = false;
+  const auto alone = ShippedPolicySession(options);
+  while (!guided->done()) guided->Step();
+  while (!alone->done()) alone->Step();
+  const double guided_coverage = guided->Metrics()["coverage"].get<double>();
+  const double alone_coverage = alone->Metrics()["coverage"].get<double>();
+  std::printf("coverage after 60 s: guided %.3f, policy alone %.3f\n", guided_coverage,
+              alone_coverage);
+  EXPECT_GE(guided_coverage, alone_coverage + 0.1);
+  EXPECT_EQ(alone->Metrics()["policy_share"].get<double>(), 1.0);
 }
 
 }  // namespace

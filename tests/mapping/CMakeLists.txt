@@ -2,6 +2,7 @@
 asl_add_test(mapping_test
   SOURCES
     carmen_log_test.cpp
+    frontier_test.cpp
     gmapping_test.cpp
     map_io_test.cpp
     metrics_test.cpp

@@ -80,13 +80,19 @@ struct PpoOptions {
   /// average, which keeps the learner's share of the 2 cores near half at ≈47 MFLOP per sample
   /// (fwd + bwd of rppo); 8 doubles the reuse at about 2/3 of the throughput.
   int num_minibatches = 4;
-  int epochs = 2;                     ///< passes over the rollout per update (epochs)
-  double gamma = 0.99;                ///< discount
-  double gae_lambda = 0.95;           ///< GAE λ
-  double clip_epsilon = 0.2;          ///< ε of the clipped surrogate at the start of training
-  double clip_epsilon_final = 0.1;    ///< ε at the end (linear decay over total_steps)
-  double value_coef = 0.5;            ///< c₁, weight of the squared-error value loss
-  double entropy_coef = 0.005;        ///< c₂, weight of the entropy bonus
+  int epochs = 2;                   ///< passes over the rollout per update (epochs)
+  double gamma = 0.99;              ///< discount
+  double gae_lambda = 0.95;         ///< GAE λ
+  double clip_epsilon = 0.2;        ///< ε of the clipped surrogate at the start of training
+  double clip_epsilon_final = 0.1;  ///< ε at the end (linear decay over total_steps)
+  double value_coef = 0.5;          ///< c₁, weight of the squared-error value loss
+  double entropy_coef = 0.005;      ///< c₂, weight of the entropy bonus
+  /// Weight of a penalty on Gaussian means outside the range the env clips actions to:
+  /// batch mean of Σ_d max(|μ_d| − 1, 0)². 0 (the paper's Algorithm 1): off. A mean that has
+  /// drifted past ±1 makes every sample act the same, so PPO gets no signal on that action any
+  /// more (a policy trained in simple.json drives at full speed whatever it sees; fine-tuned in
+  /// complex.json it could not learn to slow down). The penalty is 0 inside the range.
+  double action_bound_coef = 0.0;
   double learning_rate = 3e-4;        ///< Adam step size at the start
   double learning_rate_final = 1e-4;  ///< at the end (linear decay over total_steps)
   double adam_beta1 = 0.9;
