@@ -1,6 +1,7 @@
 #include "app/core/active_slam_session.h"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "common/assert.h"
@@ -52,6 +53,10 @@ ActiveSlamSession::ActiveSlamSession(const sim::WorldSpec& world, const sim::Rob
                   g.shield_obstacle_horizon_s >= 0.0,
               "active SLAM options: guidance needs frontier_reached_m >= 0, shield_horizon_s > 0 "
               "and shield_margin_m, shield_obstacle_speed_mps, shield_obstacle_horizon_s >= 0");
+  ThrowUnless(g.moving_history_steps >= 1 && g.moving_point_m >= 0.0 && g.moving_cluster_m >= 0.0 &&
+                  g.moving_max_range_m >= 0.0,
+              "active SLAM options: guidance needs moving_history_steps >= 1 and "
+              "moving_point_m, moving_cluster_m, moving_max_range_m >= 0 (m)");
   ThrowUnless(g.heading_gain > 0.0 && std::isfinite(g.heading_gain),
               "active SLAM options: guidance.heading_gain must be > 0 (1/s)");
   ThrowUnless(g.policy_near_m >= 0.0 && g.policy_far_m > g.policy_near_m &&
@@ -170,8 +175,46 @@ double ActiveSlamSession::Guide(rl::Action& action) {
     around = std::min(around, p.norm() - robot_radius_m_);
     if (p.x() > 0.0 && std::abs(p.y()) < lane) ahead = std::min(ahead, p.x() - robot_radius_m_);
   }
+  // which returns move: far from every return of a few steps ago, both in the map frame
+  std::vector<uint8_t> moving(points.size(), 0);
+  {
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    std::vector<Eigen::Vector2d> in_map;
+    in_map.reserve(points.size());
+    for (const Eigen::Vector2d& p : points) {
+      in_map.emplace_back(pose.x + c * p.x() - s * p.y(), pose.y + s * p.x() + c * p.y());
+    }
+    if (static_cast<int>(recent_scans_m_.size()) >= g.moving_history_steps &&
+        !recent_scans_m_.front().empty()) {
+      const std::vector<Eigen::Vector2d>& before = recent_scans_m_.front();
+      const double threshold2 = g.moving_point_m * g.moving_point_m;
+      std::vector<size_t> seeds;
+      for (size_t i = 0; i < in_map.size(); ++i) {
+        if (points[i].norm() > g.moving_max_range_m) continue;
+        double nearest2 = std::numeric_limits<double>::infinity();
+        for (const Eigen::Vector2d& q : before) {
+          nearest2 = std::min(nearest2, (in_map[i] - q).squaredNorm());
+          if (nearest2 <= threshold2) break;
+        }
+        if (nearest2 > threshold2) seeds.push_back(i);
+      }
+      const double cluster2 = g.moving_cluster_m * g.moving_cluster_m;
+      for (size_t i = 0; i < points.size(); ++i) {
+        for (const size_t k : seeds) {
+          if ((points[i] - points[k]).squaredNorm() <= cluster2) {
+            moving[i] = 1;
+            break;
+          }
+        }
+      }
+    }
+    recent_scans_m_.push_back(std::move(in_map));
+    while (static_cast<int>(recent_scans_m_.size()) > std::max(g.moving_history_steps, 1)) {
+      recent_scans_m_.pop_front();
+    }
+  }
   if (!frontier_.found) {
-    last_shielded_ = g.shield && Shield(points, action);
+    last_shielded_ = g.shield && Shield(points, moving, action);
     return 1.0;
   }
 
@@ -191,12 +234,12 @@ double ActiveSlamSession::Guide(rl::Action& action) {
       static_cast<float>(share * ClipAction(action.continuous[0]) + (1.0 - share) * guide_v);
   action.continuous[1] =
       static_cast<float>(share * ClipAction(action.continuous[1]) + (1.0 - share) * guide_omega);
-  last_shielded_ = g.shield && Shield(points, action);
+  last_shielded_ = g.shield && Shield(points, moving, action);
   return share;
 }
 
 bool ActiveSlamSession::Shield(const std::vector<Eigen::Vector2d>& points,
-                               rl::Action& action) const {
+                               const std::vector<uint8_t>& moving, rl::Action& action) const {
   const FrontierGuidanceOptions& g = options_.guidance;
   const rl::ExplorationEnvOptions& o = env_->options();
   const double v_min = o.v_center_mps - o.v_half_range_mps;
@@ -208,52 +251,67 @@ bool ActiveSlamSession::Shield(const std::vector<Eigen::Vector2d>& points,
   constexpr double kDt = 0.1;  // s between the checked poses of an arc (≤ 5 cm apart)
   // the smallest distance (m) from the robot's centre to a return along the arc of (v, ω),
   // less how far a moving obstacle could have come by then
-  const auto room = [&](double v, double omega) {
+  const auto room = [&](double v, double omega, double obstacle_speed_mps, double horizon_s,
+                        bool stop_at_contact) {
     double nearest = std::numeric_limits<double>::infinity();
-    for (double t = kDt; t <= g.shield_horizon_s + 1e-9; t += kDt) {
+    for (double t = kDt; t <= horizon_s + 1e-9; t += kDt) {
       const Eigen::Vector2d c = std::abs(omega) < 1e-6
                                     ? Eigen::Vector2d(v * t, 0.0)
                                     : Eigen::Vector2d(v / omega * std::sin(omega * t),
                                                       v / omega * (1.0 - std::cos(omega * t)));
       // the room left at t, beyond what an approaching obstacle could have closed by then
-      const double closing = g.shield_obstacle_speed_mps * std::min(t, g.shield_obstacle_horizon_s);
-      for (const Eigen::Vector2d& p : points) {
-        nearest = std::min(nearest, (p - c).norm() - closing);
+      const double closing = obstacle_speed_mps * std::min(t, g.shield_obstacle_horizon_s);
+      for (size_t i = 0; i < points.size(); ++i) {
+        nearest = std::min(nearest, (points[i] - c).norm() - (moving[i] ? closing : 0.0));
       }
-      if (nearest <= keep_out) return nearest;
+      if (stop_at_contact && nearest <= keep_out) return nearest;
     }
     return nearest;
   };
-  if (room(v_want, omega_want) > keep_out) return false;
+  const double approach_mps = g.shield_obstacle_speed_mps;
+  if (room(v_want, omega_want, approach_mps, g.shield_horizon_s, true) > keep_out) return false;
 
+  // the candidates: a grid over the action range
   constexpr int kSpeeds = 5, kTurns = 15;
-  double best_cost = std::numeric_limits<double>::infinity(), best_v = v_min, best_omega = 0.0;
-  double most_room = -1.0, roomiest_v = v_min, roomiest_omega = 0.0;
+  std::vector<std::pair<double, double>> candidates;
   for (int i = 0; i < kSpeeds; ++i) {
-    const double v = v_min + (v_max - v_min) * i / (kSpeeds - 1);
     for (int j = 0; j < kTurns; ++j) {
-      const double omega = omega_max * (2.0 * j / (kTurns - 1) - 1.0);
-      const double r = room(v, omega);
-      if (r > most_room) {
-        most_room = r;
-        roomiest_v = v;
-        roomiest_omega = omega;
-      }
-      if (r <= keep_out) continue;
-      // keeping the turn matters more than keeping the speed
+      candidates.emplace_back(v_min + (v_max - v_min) * i / (kSpeeds - 1),
+                              omega_max * (2.0 * j / (kTurns - 1) - 1.0));
+    }
+  }
+  // the clear candidate nearest to the wanted command (keeping the turn matters more than
+  // keeping the speed); first clear of moving obstacles too, then of the static scan alone
+  const auto nearest_clear =
+      [&](double obstacle_speed_mps) -> std::optional<std::pair<double, double>> {
+    double best_cost = std::numeric_limits<double>::infinity();
+    std::optional<std::pair<double, double>> best;
+    for (const auto& [v, omega] : candidates) {
       const double cost = std::pow((v - v_want) / std::max(v_max - v_min, 1e-9), 2) +
                           2.0 * std::pow((omega - omega_want) / std::max(omega_max, 1e-9), 2);
-      if (cost < best_cost) {
-        best_cost = cost;
-        best_v = v;
-        best_omega = omega;
+      if (cost >= best_cost ||
+          room(v, omega, obstacle_speed_mps, g.shield_horizon_s, true) <= keep_out) {
+        continue;
+      }
+      best_cost = cost;
+      best = std::make_pair(v, omega);
+    }
+    return best;
+  };
+  std::optional<std::pair<double, double>> chosen = nearest_clear(approach_mps);
+  if (!chosen && approach_mps > 0.0) chosen = nearest_clear(0.0);
+  if (!chosen) {
+    // boxed in: the command that keeps the most room in the next second
+    double most_room = -std::numeric_limits<double>::infinity();
+    for (const auto& [v, omega] : candidates) {
+      const double r = room(v, omega, 0.0, std::min(1.0, g.shield_horizon_s), false);
+      if (r > most_room) {
+        most_room = r;
+        chosen = std::make_pair(v, omega);
       }
     }
   }
-  if (!std::isfinite(best_cost)) {
-    best_v = roomiest_v;
-    best_omega = roomiest_omega;
-  }
+  const auto [best_v, best_omega] = *chosen;
   action.continuous[0] =
       static_cast<float>((best_v - o.v_center_mps) / std::max(o.v_half_range_mps, 1e-9));
   action.continuous[1] = static_cast<float>(best_omega / std::max(omega_max, 1e-9));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deque>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -56,11 +57,18 @@ struct FrontierGuidanceOptions {
   bool shield = true;
   double shield_horizon_s = 1.5;
   double shield_margin_m = 0.03;
-  /// Moving obstacles: every return is taken to approach at up to this speed (m/s) for the
-  /// first `shield_obstacle_horizon_s` (s) of the arc, so the room it needs grows by up to
-  /// speed × horizon. unknown.json's pedestrian walks at 0.4 m/s.
-  double shield_obstacle_speed_mps = 0.4;
-  double shield_obstacle_horizon_s = 0.5;
+  /// Moving obstacles: a return farther than `moving_point_m` (m) from every return of the
+  /// scan `moving_history_steps` control steps ago (both placed in the map by the SLAM's pose)
+  /// is taken as moving, and so is every return within `moving_cluster_m` (m) of one. Moving
+  /// returns are taken to approach at up to `shield_obstacle_speed_mps` (m/s) for the first
+  /// `shield_obstacle_horizon_s` (s) of the arc, so the room kept from them grows by up to
+  /// speed × horizon. unknown.json's pedestrian walks at 0.4 m/s, its columns at 0.33 m/s.
+  double moving_point_m = 0.08;
+  int moving_history_steps = 2;
+  double moving_cluster_m = 0.25;
+  double moving_max_range_m = 4.0;  ///< farther returns are never taken as moving (m)
+  double shield_obstacle_speed_mps = 0.5;
+  double shield_obstacle_horizon_s = 1.5;
   /// End the session when no reachable frontier is left ("explored"), after this much time (s).
   bool stop_when_explored = true;
   double min_time_before_explored_s = 5.0;
@@ -159,7 +167,9 @@ class ActiveSlamSession {
   double Guide(rl::Action& action);
   /// The shield of FrontierGuidanceOptions on `action`, given the lidar returns in the robot's
   /// frame (m). Returns whether it changed the action.
-  bool Shield(const std::vector<Eigen::Vector2d>& points, rl::Action& action) const;
+  /// `moving[i]`: whether points[i] belongs to a moving obstacle.
+  bool Shield(const std::vector<Eigen::Vector2d>& points, const std::vector<uint8_t>& moving,
+              rl::Action& action) const;
   void CheckStop();
 
   ActiveSlamOptions options_;
@@ -179,6 +189,8 @@ class ActiveSlamSession {
   double next_coverage_check_s_ = 0.0;
   mapping::FrontierGuidance frontier_;
   std::vector<Eigen::Vector2d> given_up_frontiers_;  ///< map frame (m)
+  /// The lidar returns of the last control steps in the map frame, oldest first (m).
+  std::deque<std::vector<Eigen::Vector2d>> recent_scans_m_;
   double next_replan_s_ = 0.0;
   double robot_radius_m_ = 0.0;
   bool last_shielded_ = false;  ///< set by Guide for the step it prepares
