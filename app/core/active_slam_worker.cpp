@@ -106,6 +106,7 @@ void ActiveSlamWorker::Publish(double steps_per_s, bool paused) {
   published_steps_ = steps.size();
   frame->camera = session_->env().last_image();
   frame->scan = session_->last_scan();
+  if (session_->has_policy()) frame->frontier = session_->frontier();
   const sim::Simulator& simulator = session_->env().simulator();
   frame->X_WR = simulator.robot_pose();
   ViewerView view;

@@ -39,10 +39,13 @@ struct ActiveSlamFrame {
   std::vector<ActiveSlamStep> new_steps;    ///< the steps since the previous frame, in order
   sim::RgbdImage camera;                    ///< the robot camera's last image
   sim::LaserScan scan;                      ///< the last lidar scan
-  sim::Pose2 X_WR;                          ///< ground-truth robot pose (m, rad)
-  sim::RgbdImage view;                      ///< the 3D view (viewer camera), robot included
-  bool done = false;                        ///< the session stopped by itself
-  std::string stop_reason;                  ///< why, when done
+  /// Where the frontier guidance steers (map frame); `found` is false without guidance, in
+  /// teleop and once nothing reachable is left unmapped.
+  mapping::FrontierGuidance frontier;
+  sim::Pose2 X_WR;          ///< ground-truth robot pose (m, rad)
+  sim::RgbdImage view;      ///< the 3D view (viewer camera), robot included
+  bool done = false;        ///< the session stopped by itself
+  std::string stop_reason;  ///< why, when done
   /// The worker holds (paused): the frame it publishes when a pause takes effect (a step in
   /// flight when the pause was asked for finishes first). No step follows until it resumes.
   bool paused = false;

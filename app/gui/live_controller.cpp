@@ -376,7 +376,10 @@ void LiveController::DrawLatest() {
   angular_plot_->Refresh();
   if (latest_ == nullptr || latest_drawn_) return;
   latest_drawn_ = true;
-  map_panel_->SetMap(latest_->map, latest_->true_trajectory);
+  map_panel_->SetMap(latest_->map, latest_->true_trajectory,
+                     latest_->frontier.found
+                         ? std::optional<Eigen::Vector2d>(latest_->frontier.waypoint_m)
+                         : std::nullopt);
   camera_panel_->SetSensors(latest_->camera, latest_->scan);
   view3d_panel_->SetImage(latest_->view);
   ++drawn_frames_;

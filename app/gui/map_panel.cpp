@@ -10,9 +10,11 @@ namespace asl::app {
 MapPanel::MapPanel(QWidget* parent) : QWidget(parent) { setAttribute(Qt::WA_OpaquePaintEvent); }
 
 void MapPanel::SetMap(const mapping::MapSnapshot& map,
-                      const std::vector<sim::Pose2>& true_trajectory) {
+                      const std::vector<sim::Pose2>& true_trajectory,
+                      const std::optional<Eigen::Vector2d>& waypoint_m) {
   map_ = map;
   true_trajectory_ = true_trajectory;
+  waypoint_m_ = waypoint_m;
   image_ = QImage(std::max(map_.width, 1), std::max(map_.height, 1), QImage::Format_Grayscale8);
   image_.fill(128);
   for (int row = 0; row < map_.height; ++row) {
@@ -30,6 +32,7 @@ void MapPanel::SetMap(const mapping::MapSnapshot& map,
 void MapPanel::Clear() {
   map_ = {};
   true_trajectory_.clear();
+  waypoint_m_.reset();
   image_ = QImage();
   update();
 }
@@ -75,6 +78,13 @@ void MapPanel::paintEvent(QPaintEvent*) {
     painter.drawEllipse(centre, radius_px, radius_px);
     painter.drawLine(centre, centre + QPointF(radius_px * std::cos(robot.theta),
                                               -radius_px * std::sin(robot.theta)));
+    if (waypoint_m_) {
+      const QPointF goal = to_screen(waypoint_m_->x(), waypoint_m_->y());
+      painter.setPen(QPen(QColor(245, 140, 20), 1.5, Qt::DashLine));
+      painter.drawLine(centre, goal);
+      painter.setPen(QPen(QColor(245, 140, 20), 2));
+      painter.drawEllipse(goal, 3.0, 3.0);
+    }
   }
 }
 

@@ -4,7 +4,9 @@
 # BUILD_DIR holds app/asl and app/asl-figures (e.g. build/release); stages, in order (default
 # all): train-simple ppo-simple d3qn-simple conv-simple finetune-complex scratch-complex eval explore figures export;
 # budget-simple (RPPO and PPO for 2M steps, ~26 minutes each on a quiet 2-core machine, with
-# the checkpoints of updates 990 and 1480 kept) and finetune-freeze are run only when named.
+# the checkpoints of updates 990 and 1480 kept), finetune-freeze and transfer-bound (after
+# budget-simple: fine-tuned from its RPPO and from scratch, both with --action-bound 1, 1M
+# steps, evaluated at updates 250, 500, 740 and the end) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -77,6 +79,19 @@ for stage in "${stages[@]}"; do
         "$out/simple-rppo-2m=RPPO" "$out/simple-ppo-2m=PPO"
       "$figures" curves --out "$out/budget_collisions.png" --title "Collision share on simple.json, 2M steps" --y collision --window 100 \
         "$out/simple-rppo-2m=RPPO" "$out/simple-ppo-2m=PPO" ;;
+    transfer-bound)
+      keep_checkpoints complex-ft-bound 250 500 740 &
+      snapshot_ft=$!
+      keep_checkpoints complex-scratch-bound 250 500 740 &
+      snapshot_scratch=$!
+      train complex-ft-bound finetune --from "$out/simple-rppo-2m/checkpoint.ckpt" --world "$worlds/complex.json" --action-bound 1 --steps $steps --seed 1
+      train complex-scratch-bound train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --action-bound 1 --steps $steps --seed 1
+      wait $snapshot_ft $snapshot_scratch
+      for run in complex-ft-bound complex-scratch-bound; do
+        for ckpt in checkpoint_u250 checkpoint_u500 checkpoint_u740 checkpoint; do
+          "$asl" eval --policy "$out/$run/$ckpt.ckpt" --world "$worlds/complex.json" --episodes 20 --json > "$out/eval_${run}_$ckpt.json"
+        done
+      done ;;
     finetune-freeze)
       train complex-finetune-f100 finetune --from "$out/simple-rppo/checkpoint.ckpt" --freeze-trunk 100 --world "$worlds/complex.json" --steps $finetune_steps --seed 1
       "$asl" eval --policy "$out/complex-finetune-f100/checkpoint.ckpt" --world "$worlds/complex.json" --episodes 20 --json > "$out/eval_complex-finetune-f100.json" ;;
@@ -94,6 +109,7 @@ for stage in "${stages[@]}"; do
     explore)
       for world in simple complex unknown; do
         "$asl" explore --world "$worlds/$world.json" --policy "$out/complex-finetune/checkpoint.ckpt" --seconds 300 --seed 1 --out "$out/explore_$world" --json > "$out/explore_$world.json"
+        "$asl" explore --guidance none --world "$worlds/$world.json" --policy "$out/complex-finetune/checkpoint.ckpt" --seconds 300 --seed 1 --out "$out/explore_${world}_alone" --json > "$out/explore_${world}_alone.json"
       done ;;
     figures)
       "$figures" curves --out "$out/fig11_returns.png" --title "Episode return: separable vs conventional 3x3 conv" --window 100 --max-x $table2_steps \
