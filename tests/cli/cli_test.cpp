@@ -130,6 +130,12 @@ TEST(CliTest, MalformedFlags) {
   ExpectRejected({"render", "--world", world, "--pose", "0,0,0", "--camera", "fisheye"},
                  HasSubstr("--camera"), dir);
   ExpectRejected({"slam-eval", "--log", "x.log", "--noise", "loud"}, HasSubstr("--noise"), dir);
+  ExpectRejected(
+      {"explore", "--world", world, "--policy", "p.ckpt", "--out", "out", "--guidance", "sideways"},
+      HasSubstr("--guidance must be frontier or none, not 'sideways'"), dir);
+  ExpectRejected(
+      {"train", "--world", world, "--steps", "1000", "--out", "run", "--action-bound", "-1"},
+      HasSubstr("ppo.action_bound_coef: must be >= 0"), dir);
 }
 
 TEST(CliTest, MissingInputFiles) {
