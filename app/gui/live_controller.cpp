@@ -162,6 +162,13 @@ void LiveController::CreateActions() {
   real_time_action_->setChecked(options_.real_time);
   real_time_action_->setStatusTip(
       QStringLiteral("Simulate in real time (off: as fast as possible); applies to the next run"));
+  frontier_action_ = menu->addAction(QStringLiteral("&Frontier guidance"));
+  frontier_action_->setObjectName("action_frontier_guidance");
+  frontier_action_->setCheckable(true);
+  frontier_action_->setChecked(options_.session.guidance.enabled);
+  frontier_action_->setStatusTip(
+      QStringLiteral("A frontier planner on the SLAM map steers and a lidar shield vetoes unsafe "
+                     "arcs (off: the policy alone, as in the paper); applies to the next run"));
   menu->addSeparator();
   export_map_action_ = menu->addAction(QStringLiteral("Export &map…"));
   export_map_action_->setObjectName("action_export_map");
@@ -246,6 +253,7 @@ bool LiveController::StartSession(const QString& checkpoint) {
   sim::RobotModel robot;
   try {
     ActiveSlamOptions options = options_.session;
+    options.guidance.enabled = frontier_action_->isChecked();
     std::unique_ptr<rl::Policy> policy;
     if (!checkpoint.isEmpty()) {
       const std::filesystem::path path = checkpoint.toStdString();

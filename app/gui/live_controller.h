@@ -131,6 +131,7 @@ class LiveController : public QObject {
   QAction* pause_action_ = nullptr;
   QAction* stop_action_ = nullptr;
   QAction* real_time_action_ = nullptr;
+  QAction* frontier_action_ = nullptr;  ///< Run ▸ Frontier guidance (checkable)
   QAction* export_map_action_ = nullptr;
   QAction* export_plots_action_ = nullptr;
   std::unique_ptr<ActiveSlamWorker> worker_;

@@ -1,6 +1,7 @@
 // The live parts driven through the main window: a teleop Active SLAM session on its worker
 // thread feeds the map, camera and velocity panels; Export writes map files that load back;
 // pause, stop, closing the window and a bad checkpoint.
+#include <QAction>
 #include <QApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -42,6 +43,7 @@ class LiveSessionTest : public QObject {
   void pauseHoldsSimulatedTime();
   void closingTheWindowStopsAndJoinsTheWorker();
   void badCheckpointShowsErrorAndStartsNothing();
+  void frontierGuidanceFollowsTheRunMenu();
 
  private:
   /// Processes events until the newest frame reached `time_s` of simulated time.
@@ -292,6 +294,37 @@ void LiveSessionTest::badCheckpointShowsErrorAndStartsNothing() {
   QVERIFY(!live_->running());
   QCOMPARE(live_errors_.size(), 1);
   QVERIFY2(live_errors_.front().contains("missing.pt"), qPrintable(live_errors_.front()));
+}
+
+// The shipped policy drives with the frontier guidance by default, and the frames carry its
+// waypoint for the map panel; with Run ▸ Frontier guidance unchecked the policy drives alone.
+void LiveSessionTest::frontierGuidanceFollowsTheRunMenu() {
+  const QString policy = QString::fromStdString(
+      (std::filesystem::path(ASL_SOURCE_DIR) / "assets/policies/rppo_simple_to_complex.ckpt")
+          .string());
+  auto* guidance = window_->findChild<QAction*>("action_frontier_guidance");
+  QVERIFY(guidance != nullptr);
+  QVERIFY(guidance->isChecked());
+  for (const bool guided : {true, false}) {
+    guidance->setChecked(guided);
+    QVERIFY(live_->StartSession(policy));
+    QVERIFY(WaitForSimTime(3.0));
+    const auto frame = live_->latest_frame();
+    QCOMPARE(frame->frontier.found, guided);
+    if (guided) {
+      // the waypoint lies within the lookahead (plus a cell) of the robot's estimate
+      const mapping::Pose2 robot = frame->map.trajectory.back();
+      const double distance = std::hypot(frame->frontier.waypoint_m.x() - robot.x,
+                                         frame->frontier.waypoint_m.y() - robot.y);
+      QVERIFY2(distance <= FrontierGuidanceOptions{}.frontier.lookahead_m + 0.5,
+               qPrintable(QString("waypoint %1 m away").arg(distance)));
+    }
+    const nlohmann::json metrics = ExportMetrics(guided ? "guided" : "alone");
+    QCOMPARE(QString::fromStdString(metrics.value("guidance", std::string())),
+             guided ? QString("frontier") : QString("none"));
+    live_->StopSession();
+  }
+  QVERIFY(live_errors_.isEmpty());
 }
 
 }  // namespace asl::app
