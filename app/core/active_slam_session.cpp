@@ -132,17 +132,25 @@ ActiveSlamSession::~ActiveSlamSession() = default;
 ActiveSlamStep ActiveSlamSession::Step() {
   ASL_DEMAND(policy_ != nullptr);
   rl::Action action = policy_->Act(observation_, options_.stochastic ? &action_rng_ : nullptr);
-  last_shielded_ = false;
-  const double policy_share = options_.guidance.enabled ? Guide(action) : 1.0;
-  return Advance(action, policy_share, last_shielded_);
+  const Guidance guidance = options_.guidance.enabled ? Guide(action) : Guidance{};
+  return Advance(action, guidance.policy_share, guidance.shielded);
 }
 
-double ActiveSlamSession::Guide(rl::Action& action) {
+rl::Action ActiveSlamSession::ActionFor(const sim::VelocityCommand& command) const {
+  const rl::ExplorationEnvOptions& o = env_->options();
+  rl::Action action;
+  action.continuous = {
+      static_cast<float>((command.v_mps - o.v_center_mps) / std::max(o.v_half_range_mps, 1e-9)),
+      static_cast<float>(command.omega_radps / std::max(o.omega_scale_radps, 1e-9))};
+  return action;
+}
+
+ActiveSlamSession::Guidance ActiveSlamSession::Guide(rl::Action& action) {
   const FrontierGuidanceOptions& g = options_.guidance;
   const double now = env_->simulator().time_s();
   // the SLAM's estimate of the robot: the best particle's pose, in the map's frame
   const std::vector<mapping::Pose2> particles = slam_->ParticlePoses();
-  if (particles.empty()) return 1.0;
+  if (particles.empty()) return {};
   const mapping::Pose2 pose = particles[size_t(slam_->BestParticleIndex())];
   if (now >= next_replan_s_) {
     next_replan_s_ = now + g.replan_period_s;
@@ -213,10 +221,8 @@ double ActiveSlamSession::Guide(rl::Action& action) {
       recent_scans_m_.pop_front();
     }
   }
-  if (!frontier_.found) {
-    last_shielded_ = g.shield && Shield(points, moving, action);
-    return 1.0;
-  }
+  if (!frontier_.found)
+    return {.policy_share = 1.0, .shielded = g.shield && Shield(points, moving, action)};
 
   double share =
       std::clamp((g.policy_far_m - ahead) / (g.policy_far_m - g.policy_near_m), 0.0, 1.0);
@@ -234,8 +240,7 @@ double ActiveSlamSession::Guide(rl::Action& action) {
       static_cast<float>(share * ClipAction(action.continuous[0]) + (1.0 - share) * guide_v);
   action.continuous[1] =
       static_cast<float>(share * ClipAction(action.continuous[1]) + (1.0 - share) * guide_omega);
-  last_shielded_ = g.shield && Shield(points, moving, action);
-  return share;
+  return {.policy_share = share, .shielded = g.shield && Shield(points, moving, action)};
 }
 
 bool ActiveSlamSession::Shield(const std::vector<Eigen::Vector2d>& points,
@@ -245,8 +250,8 @@ bool ActiveSlamSession::Shield(const std::vector<Eigen::Vector2d>& points,
   const double v_min = o.v_center_mps - o.v_half_range_mps;
   const double v_max = o.v_center_mps + o.v_half_range_mps;
   const double omega_max = o.omega_scale_radps;
-  const double v_want = o.v_center_mps + o.v_half_range_mps * ClipAction(action.continuous[0]);
-  const double omega_want = omega_max * ClipAction(action.continuous[1]);
+  const sim::VelocityCommand want = env_->CommandFor(action);
+  const double v_want = want.v_mps, omega_want = want.omega_radps;
   const double keep_out = robot_radius_m_ + g.shield_margin_m;
   constexpr double kDt = 0.1;  // s between the checked poses of an arc (≤ 5 cm apart)
   // the smallest distance (m) from the robot's centre to a return along the arc of (v, ω),
@@ -311,22 +316,14 @@ bool ActiveSlamSession::Shield(const std::vector<Eigen::Vector2d>& points,
       }
     }
   }
-  const auto [best_v, best_omega] = *chosen;
-  action.continuous[0] =
-      static_cast<float>((best_v - o.v_center_mps) / std::max(o.v_half_range_mps, 1e-9));
-  action.continuous[1] = static_cast<float>(best_omega / std::max(omega_max, 1e-9));
+  action = ActionFor({chosen->first, chosen->second});
   return true;
 }
 
 ActiveSlamStep ActiveSlamSession::Step(const sim::VelocityCommand& command) {
-  // the inverse of the env's action mapping, so the env applies exactly this command (within
-  // the teleop limits, or the policy's action range when there is a policy)
-  const rl::ExplorationEnvOptions& o = env_->options();
-  rl::Action action;
-  action.continuous = {
-      static_cast<float>((command.v_mps - o.v_center_mps) / std::max(o.v_half_range_mps, 1e-9)),
-      static_cast<float>(command.omega_radps / std::max(o.omega_scale_radps, 1e-9))};
-  return Advance(action, 1.0, false);
+  // the env applies exactly this command (within the teleop limits, or the policy's action
+  // range when there is a policy)
+  return Advance(ActionFor(command), 1.0, false);
 }
 
 ActiveSlamStep ActiveSlamSession::Advance(const rl::Action& action, double policy_share,

@@ -162,9 +162,15 @@ class ActiveSlamSession {
 
  private:
   ActiveSlamStep Advance(const rl::Action& action, double policy_share, bool shielded);
-  /// Blends the policy's action with the frontier guide's and applies the shield; returns the
-  /// policy's share of the blend.
-  double Guide(rl::Action& action);
+  /// What Guide did to an action.
+  struct Guidance {
+    double policy_share = 1.0;  ///< the policy's share of the blend, [0, 1]
+    bool shielded = false;      ///< the shield replaced the blended command
+  };
+  /// Blends the policy's action with the frontier guide's and applies the shield.
+  Guidance Guide(rl::Action& action);
+  /// The continuous action the env maps to `command` (the inverse of its action mapping).
+  rl::Action ActionFor(const sim::VelocityCommand& command) const;
   /// The shield of FrontierGuidanceOptions on `action`, given the lidar returns in the robot's
   /// frame (m). Returns whether it changed the action.
   /// `moving[i]`: whether points[i] belongs to a moving obstacle.
@@ -193,8 +199,7 @@ class ActiveSlamSession {
   std::deque<std::vector<Eigen::Vector2d>> recent_scans_m_;
   double next_replan_s_ = 0.0;
   double robot_radius_m_ = 0.0;
-  bool last_shielded_ = false;  ///< set by Guide for the step it prepares
-  bool explored_ = false;       ///< the guidance found no reachable frontier at its last replanning
+  bool explored_ = false;  ///< the guidance found no reachable frontier at its last replanning
   int collisions_ = 0;
   bool was_colliding_ = false;
   std::string stop_reason_;
