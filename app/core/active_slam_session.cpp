@@ -147,6 +147,9 @@ rl::Action ActiveSlamSession::ActionFor(const sim::VelocityCommand& command) con
 
 ActiveSlamSession::Guidance ActiveSlamSession::Guide(rl::Action& action) {
   const FrontierGuidanceOptions& g = options_.guidance;
+  // a discrete (d3qn) action as the continuous one the env maps to the same command, so that
+  // the blend and the shield below act on it (the env would apply the discrete index instead)
+  if (action.discrete >= 0) action = ActionFor(env_->CommandFor(action));
   const double now = env_->simulator().time_s();
   // the SLAM's estimate of the robot: the best particle's pose, in the map's frame
   const std::vector<mapping::Pose2> particles = slam_->ParticlePoses();
