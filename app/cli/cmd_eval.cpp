@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -78,11 +79,23 @@ int RunEval(Arguments& arguments) {
 
   if (csv_path) {
     std::ostringstream csv;
-    csv << "episode,return,length,collision,mean_v_mps,mean_abs_omega_radps\n";
+    csv << "episode,return,length,collision,mean_v_mps,mean_abs_omega_radps,collision_step,"
+           "collided_with,collision_bearing_deg\n";
     for (size_t i = 0; i < results.size(); ++i) {
-      csv << i << ',' << results[i].episode_return << ',' << results[i].length << ','
-          << (results[i].collision ? 1 : 0) << ',' << results[i].mean_v_mps << ','
-          << results[i].mean_abs_omega_radps << '\n';
+      const rl::EvaluatedEpisode& r = results[i];
+      csv << i << ',' << r.episode_return << ',' << r.length << ',' << (r.collision ? 1 : 0) << ','
+          << r.mean_v_mps << ',' << r.mean_abs_omega_radps << ',';
+      if (r.collision) {
+        // names come from the world file: quote them, doubling any quote
+        std::string quoted;
+        for (const char c : r.collided_with)
+          quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+        csv << r.collision_step << ",\"" << quoted << "\",";
+        if (std::isfinite(r.collision_bearing_deg)) csv << r.collision_bearing_deg;
+      } else {
+        csv << ",,";
+      }
+      csv << '\n';
     }
     WriteFileAtomically(*csv_path, csv.str());
   }
@@ -92,12 +105,28 @@ int RunEval(Arguments& arguments) {
   };
   nlohmann::json per_episode = nlohmann::json::array();
   for (const rl::EvaluatedEpisode& r : results) {
-    per_episode.push_back({{"return", r.episode_return},
-                           {"length", r.length},
-                           {"collision", r.collision},
-                           {"mean_speed_mps", r.mean_v_mps}});
+    nlohmann::json episode = {{"return", r.episode_return},
+                              {"length", r.length},
+                              {"collision", r.collision},
+                              {"mean_speed_mps", r.mean_v_mps}};
+    if (r.collision) {
+      episode["collision_step"] = r.collision_step;
+      episode["collided_with"] = r.collided_with;
+      episode["collision_bearing_deg"] = number_or_null(r.collision_bearing_deg);
+    }
+    per_episode.push_back(std::move(episode));
   }
   const double collision_rate = evaluated.collision_rate;
+  // what the collisions were with, most frequent first (names sort ties)
+  std::map<std::string, int> hit_counts;
+  for (const rl::EvaluatedEpisode& r : results) {
+    if (r.collision) ++hit_counts[r.collided_with.empty() ? "unknown" : r.collided_with];
+  }
+  std::vector<std::pair<std::string, int>> hits(hit_counts.begin(), hit_counts.end());
+  std::stable_sort(hits.begin(), hits.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  nlohmann::json collisions_by_what = nlohmann::json::object();
+  for (const auto& [what, count] : hits) collisions_by_what[what] = count;
   if (json_output) {
     PrintJson({{"policy", policy_path.string()},
                {"world", world_path},
@@ -109,13 +138,21 @@ int RunEval(Arguments& arguments) {
                {"mean_noncollision_return", number_or_null(mean_noncollision)},
                {"noncollision_returns", noncollision},
                {"five_noncollision_returns", five},
-               {"mean_speed_mps", mean_speed}});
+               {"mean_speed_mps", mean_speed},
+               {"collisions_by_what", collisions_by_what}});
   } else {
     std::printf(
         "%lld episodes in %s (%s actions): collision rate %.0f%%, mean return %.2f, "
         "mean non-collision return %.2f, mean speed %.2f m/s\n",
         episodes, world_path.c_str(), stochastic ? "sampled" : "mean", 100.0 * collision_rate,
         mean_return, mean_noncollision, mean_speed);
+    if (!hits.empty()) {
+      std::string line = "collisions with:";
+      for (size_t i = 0; i < hits.size(); ++i) {
+        line += (i == 0 ? " " : ", ") + hits[i].first + " " + std::to_string(hits[i].second);
+      }
+      std::printf("%s\n", line.c_str());
+    }
   }
   return 0;
 }

@@ -35,7 +35,12 @@ EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOption
       ++episode.length;
       sum_v += step.info.v_mps;
       sum_omega += std::abs(step.info.omega_radps);
-      if (step.collision) episode.collision = true;
+      if (step.collision && !episode.collision) {
+        episode.collision = true;
+        episode.collided_with = step.info.collided_with;
+        episode.collision_bearing_deg = step.info.collision_bearing_deg;
+        episode.collision_step = episode.length;
+      }
       if (step.terminated || step.truncated) break;
     }
     episode.mean_v_mps = sum_v / episode.length;

@@ -107,6 +107,7 @@ StepResult ExplorationEnv::Step(const Action& action, Observation& obs) {
                                           physics.collision, spinning);
   result.reward = reward.reward;
   result.collision = physics.collision;
+  if (physics.collision) DescribeCollision(physics, pose, result.info);
   result.terminated = physics.collision && options_.end_episode_on_collision;
   result.info.simple_rotation = reward.kind == RewardCase::kSpin;
   result.truncated = !result.terminated && steps_in_episode_ >= options_.max_steps;
@@ -114,6 +115,25 @@ StepResult ExplorationEnv::Step(const Action& action, Observation& obs) {
   counters_.spins += result.info.simple_rotation ? 1 : 0;
   Observe(command, obs);
   return result;
+}
+
+void ExplorationEnv::DescribeCollision(const sim::StepResult& physics, const sim::Pose2& pose,
+                                       StepInfo& info) const {
+  if (!physics.contact) return;
+  const sim::Contact& contact = *physics.contact;
+  const sim::WorldSpec& world = simulator_->world();
+  if (contact.obstacle_index >= 0) {
+    const sim::Obstacle& obstacle = world.obstacles[static_cast<size_t>(contact.obstacle_index)];
+    info.collided_with =
+        (obstacle.name.empty() ? "obstacle " + std::to_string(contact.obstacle_index)
+                               : obstacle.name) +
+        (obstacle.motion ? " (moving)" : "");
+  } else if (contact.wall_index >= 0) {
+    info.collided_with = "wall " + std::to_string(contact.wall_index);
+  }
+  const Eigen::Vector2d to_contact = contact.point_W - Eigen::Vector2d(pose.x, pose.y);
+  info.collision_bearing_deg =
+      sim::WrapAngle(std::atan2(to_contact.y(), to_contact.x()) - pose.theta) * 180.0 / M_PI;
 }
 
 void ExplorationEnv::Observe(const sim::VelocityCommand& last_command, Observation& obs) {

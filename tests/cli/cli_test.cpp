@@ -106,6 +106,56 @@ TEST(CliTest, SlamEvalRunsInALeanProcess) {
 #endif
 }
 
+TEST(CliTest, EvalReportsWhatEachCollisionHit) {
+  // the shipped policy in complex.json, 6 short episodes of the default evaluation seed: two of
+  // them end on a collision (a cabinet, then a moving column)
+  const TempDir dir;
+  const Result r =
+      RunAsl({"eval", "--policy",
+              (kSource / "assets" / "policies" / "rppo_simple_to_complex.ckpt").string(), "--world",
+              (kSource / "assets" / "worlds" / "complex.json").string(), "--episodes", "6",
+              "--max-steps", "150", "--csv", "episodes.csv", "--json"},
+             dir.path());
+  ASSERT_TRUE(r.exited);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json out = nlohmann::json::parse(r.out);
+  int collisions = 0;
+  for (const nlohmann::json& episode : out.at("episodes")) {
+    if (!episode.at("collision").get<bool>()) continue;
+    ++collisions;
+    EXPECT_EQ(episode.at("collision_step").get<int>(), episode.at("length").get<int>());
+    EXPECT_FALSE(episode.at("collided_with").get<std::string>().empty());
+    const double bearing = episode.at("collision_bearing_deg").get<double>();
+    EXPECT_GE(bearing, -180.0);
+    EXPECT_LE(bearing, 180.0);
+  }
+  ASSERT_GE(collisions, 1) << "the seed no longer gives a collision: pick another";
+  int counted = 0;
+  for (const auto& [what, count] : out.at("collisions_by_what").items()) {
+    EXPECT_FALSE(what.empty());
+    counted += count.get<int>();
+  }
+  EXPECT_EQ(counted, collisions);
+  // the CSV has the same collisions, one row per episode with the same nine columns
+  std::istringstream csv(asl::ReadFile(dir.path() / "episodes.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line,
+            "episode,return,length,collision,mean_v_mps,mean_abs_omega_radps,collision_step,"
+            "collided_with,collision_bearing_deg");
+  int rows = 0, csv_collisions = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 8) << line;
+    std::vector<std::string> fields;
+    std::istringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+    if (fields.size() > 3 && fields[3] == "1") ++csv_collisions;
+  }
+  EXPECT_EQ(rows, 6);
+  EXPECT_EQ(csv_collisions, collisions);
+}
+
 TEST(CliTest, UnknownCommand) {
   const TempDir dir;
   ExpectRejected({"rendr"}, AllOf(HasSubstr("unknown command 'rendr'"), HasSubstr("asl help")),

@@ -101,8 +101,35 @@ TEST_F(ExplorationEnvTest, DrivingIntoAWallEndsTheEpisodeWithTheCollisionReward)
   EXPECT_DOUBLE_EQ(result.reward, -10.0);
   EXPECT_GE(steps, 10);
   EXPECT_LE(steps, 12);
+  // what was hit, for the evaluation's report: the wall at x = 5 (index 1), dead ahead
+  EXPECT_EQ(result.info.collided_with, "wall 1");
+  EXPECT_NEAR(result.info.collision_bearing_deg, 0.0, 10.0);
   // the steps before paid α·v = 0.2 · 0.5 each (the acceleration limit slows the first one)
   EXPECT_NEAR(total + 10.0, 0.1 * (steps - 1), 0.02);
+}
+
+TEST_F(ExplorationEnvTest, ACollisionNamesTheMovingObstacleAndTheSideItCameFrom) {
+  // A pillar (0.3 m box) walks at 0.3 m/s along y = 1.5 -> -1.5 through x = 0.2 and the robot
+  // creeps along +x at 0.1 m/s from x = 0: the pillar meets the robot's left side (+90°).
+  sim::WorldSpec world = EmptyRoom({0, 0, 0});
+  sim::Obstacle pillar;
+  pillar.name = "pillar";
+  pillar.shape.box_size_m = {0.3, 0.3, 1.0};
+  pillar.motion = sim::Motion{.waypoints_m = {{0.2, 1.5}, {0.2, -1.5}}, .speed_mps = 0.3};
+  world.obstacles.push_back(pillar);
+  ExplorationEnvOptions options;
+  options.simulator.randomize_obstacle_phases = false;
+  ExplorationEnv env(world, robot_, options);
+  Observation obs;
+  obs.Resize(env.observation_spec());
+  env.Reset(1, obs);
+  Action slowest;
+  slowest.continuous = {-1.0f, 0.0f};
+  StepResult result;
+  for (int step = 0; step < 50 && !result.terminated; ++step) result = env.Step(slowest, obs);
+  ASSERT_TRUE(result.collision);
+  EXPECT_EQ(result.info.collided_with, "pillar (moving)");
+  EXPECT_NEAR(result.info.collision_bearing_deg, 90.0, 35.0);
 }
 
 TEST_F(ExplorationEnvTest, CirclingIsPenalisedAndTheTimeLimitTruncates) {

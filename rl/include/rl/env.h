@@ -3,7 +3,9 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 /// @file
@@ -72,6 +74,12 @@ struct StepInfo {
   double v_mps = 0.0;            ///< forward velocity command actually applied, m/s
   double omega_radps = 0.0;      ///< yaw-rate command actually applied, rad/s
   bool simple_rotation = false;  ///< the step was a "simple rotation" (r_s was given)
+  /// On a collision: what the robot hit, for reports (e.g. "column 2 (moving)"; empty when the
+  /// env does not say).
+  std::string collided_with;
+  /// On a collision: where on the robot it was hit, as a bearing in the robot's frame (deg;
+  /// 0 = straight ahead, ±180 = from behind, positive to the left). NaN when unknown.
+  double collision_bearing_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The outcome of one `Env::Step`.

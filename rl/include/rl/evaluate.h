@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "rl/env.h"
@@ -25,6 +27,11 @@ struct EvaluatedEpisode {
   bool collision = false;
   double mean_v_mps = 0.0;
   double mean_abs_omega_radps = 0.0;
+  /// The first collision, when there was one: what was hit and where on the robot (StepInfo's
+  /// collided_with and collision_bearing_deg), and in which step.
+  std::string collided_with;
+  double collision_bearing_deg = std::numeric_limits<double>::quiet_NaN();
+  int collision_step = -1;  ///< 1-based; equals `length` when the collision ended the episode
 };
 
 struct EvaluationResult {

@@ -76,6 +76,9 @@ class ExplorationEnv final : public Env {
 
  private:
   void Observe(const sim::VelocityCommand& last_command, Observation& obs);
+  /// Fills info.collided_with and collision_bearing_deg from the simulator's contact.
+  void DescribeCollision(const sim::StepResult& physics, const sim::Pose2& pose,
+                         StepInfo& info) const;
 
   ExplorationEnvOptions options_;
   std::unique_ptr<sim::Simulator> simulator_;
