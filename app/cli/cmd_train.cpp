@@ -34,6 +34,7 @@ const char* const kTrainUsage =
     "  --seed S                 seed of the run (default 1)\n"
     "  --envs N                 environments stepped together (default 8)\n"
     "  --checkpoint-every N     updates between checkpoints (default 10)\n"
+    "  --keep-checkpoints N     also keep every N-th update's checkpoint as checkpoint_u<N>.ckpt\n"
     "  --actor-threads N        threads stepping the envs (default 2; --config, resume: theirs)\n"
     "  --learner-threads N      torch threads in updates (default 2; --config, resume: theirs)\n"
     "  --config FILE            trainer options as JSON (see rl/options.h), strict\n"
@@ -119,6 +120,8 @@ int RunTraining(Arguments& arguments, bool finetune) {
       static_cast<int>(arguments.Integer("--learner-threads", run.trainer.learner_threads));
   run.trainer.checkpoint_every_updates = static_cast<int>(
       arguments.Integer("--checkpoint-every", run.trainer.checkpoint_every_updates));
+  run.trainer.keep_checkpoint_every_updates = static_cast<int>(
+      arguments.Integer("--keep-checkpoints", run.trainer.keep_checkpoint_every_updates));
   const double action_bound = arguments.Number("--action-bound", run.trainer.ppo.action_bound_coef);
   if (have_run && action_bound != run.trainer.ppo.action_bound_coef) {
     throw InputError("asl " + arguments.command() + ": " + out.string() + " was started with " +

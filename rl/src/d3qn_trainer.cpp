@@ -179,9 +179,11 @@ struct D3qnTrainer::Impl {
     return c;
   }
 
-  void WriteCheckpoint() {
+  /// The run's checkpoint after update `update` (also kept when that update is due), or at
+  /// the end of the run (`update` 0: never kept, the last due update already was).
+  void WriteCheckpoint(int64_t update) {
     if (options.run_dir.empty()) return;
-    asl::rl::SaveCheckpoint(RunPath(Trainer::kCheckpointFile), MakeCheckpoint());
+    internal::WriteRunCheckpoint(options, update, MakeCheckpoint());
   }
 
   double Epsilon(int64_t steps) const {
@@ -436,11 +438,13 @@ RunSummary D3qnTrainer::Impl::Run() {
     }
     if (on_d3qn_update) on_d3qn_update(u);
     if (callbacks.on_update) callbacks.on_update(ToUpdateStats(u));
-    if (u.update % options.checkpoint_every_updates == 0) WriteCheckpoint();
+    const bool keep_due = options.keep_checkpoint_every_updates > 0 &&
+                          u.update % options.keep_checkpoint_every_updates == 0;
+    if (u.update % options.checkpoint_every_updates == 0 || keep_due) WriteCheckpoint(u.update);
     if (summary.stopped) break;
   }
 
-  WriteCheckpoint();
+  WriteCheckpoint(0);
   summary.progress = progress;
   const double total_seconds = summary.collect_seconds + summary.update_seconds;
   summary.env_steps_per_s = total_seconds > 0 ? summary.steps_this_run / total_seconds : 0.0;
@@ -479,6 +483,7 @@ D3qnTrainer::D3qnTrainer(const TrainerOptions& options_in, EnvFactory make_env,
     merged.learner_threads = im.options.learner_threads;
     merged.inference_threads = im.options.inference_threads;
     merged.checkpoint_every_updates = im.options.checkpoint_every_updates;
+    merged.keep_checkpoint_every_updates = im.options.keep_checkpoint_every_updates;
     merged.run_dir = im.options.run_dir;
     merged.resume = true;
     im.options = merged;

@@ -74,6 +74,8 @@ void Validate(const TrainerOptions& o) {
         "must be in [1, 64]", o.inference_threads);
   Check(o.checkpoint_every_updates >= 1, "checkpoint_every_updates", "must be >= 1",
         o.checkpoint_every_updates);
+  Check(o.keep_checkpoint_every_updates >= 0, "keep_checkpoint_every_updates",
+        "must be >= 0 (0 keeps none)", o.keep_checkpoint_every_updates);
   const NetworkOptions& n = o.network;
   Check(n.conv1_channels > 0, "network.conv1_channels", "must be > 0", n.conv1_channels);
   Check(n.conv2_channels > 0, "network.conv2_channels", "must be > 0", n.conv2_channels);
@@ -166,6 +168,7 @@ nlohmann::json ToJson(const TrainerOptions& o) {
       {"learner_threads", o.learner_threads},
       {"inference_threads", o.inference_threads},
       {"checkpoint_every_updates", o.checkpoint_every_updates},
+      {"keep_checkpoint_every_updates", o.keep_checkpoint_every_updates},
       {"run_dir", o.run_dir},
       {"resume", o.resume},
       {"network",
@@ -252,6 +255,8 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
   o.inference_threads = static_cast<int>(top.Integer("inference_threads", o.inference_threads));
   o.checkpoint_every_updates =
       static_cast<int>(top.Integer("checkpoint_every_updates", o.checkpoint_every_updates));
+  o.keep_checkpoint_every_updates = static_cast<int>(
+      top.Integer("keep_checkpoint_every_updates", o.keep_checkpoint_every_updates));
   o.run_dir = top.String("run_dir", o.run_dir);
   o.resume = top.Bool("resume", o.resume);
   if (top.Has("network")) {

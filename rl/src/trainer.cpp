@@ -170,9 +170,11 @@ struct Trainer::Impl {
     return c;
   }
 
-  void WriteCheckpoint() {
+  /// The run's checkpoint after update `update` (also kept when that update is due), or at
+  /// the end of the run (`update` 0: never kept, the last due update already was).
+  void WriteCheckpoint(int64_t update) {
     if (options.run_dir.empty()) return;
-    asl::rl::SaveCheckpoint(RunPath(kCheckpointFile), MakeCheckpoint());
+    internal::WriteRunCheckpoint(options, update, MakeCheckpoint());
   }
 
   void ReportEpisode(EnvSlot& slot, int n, int64_t steps_now, double& return_sum,
@@ -431,10 +433,12 @@ RunSummary Trainer::Impl::Run() {
       updates_csv.flush();
     }
     if (callbacks.on_update) callbacks.on_update(u);
-    if (u.update % options.checkpoint_every_updates == 0) WriteCheckpoint();
+    const bool keep_due = options.keep_checkpoint_every_updates > 0 &&
+                          u.update % options.keep_checkpoint_every_updates == 0;
+    if (u.update % options.checkpoint_every_updates == 0 || keep_due) WriteCheckpoint(u.update);
   }
 
-  WriteCheckpoint();
+  WriteCheckpoint(0);
   summary.progress = progress;
   const double total_seconds = summary.collect_seconds + summary.update_seconds;
   summary.env_steps_per_s = total_seconds > 0 ? summary.steps_this_run / total_seconds : 0.0;
@@ -465,6 +469,7 @@ Trainer::Trainer(const TrainerOptions& options_in, EnvFactory make_env, TrainerC
       merged.learner_threads = im.options.learner_threads;
       merged.inference_threads = im.options.inference_threads;
       merged.checkpoint_every_updates = im.options.checkpoint_every_updates;
+      merged.keep_checkpoint_every_updates = im.options.keep_checkpoint_every_updates;
       merged.run_dir = im.options.run_dir;
       merged.resume = true;
       im.options = merged;

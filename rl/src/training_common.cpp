@@ -102,6 +102,17 @@ void RngFromText(std::mt19937_64& rng, const std::string& text, const std::strin
   if (!in) throw InputError(source + ": rng: malformed generator state (the file is damaged)");
 }
 
+void WriteRunCheckpoint(const TrainerOptions& options, int64_t update,
+                        const Checkpoint& checkpoint) {
+  if (options.run_dir.empty()) return;
+  const std::filesystem::path folder(options.run_dir);
+  SaveCheckpoint(folder / Trainer::kCheckpointFile, checkpoint);
+  const int keep = options.keep_checkpoint_every_updates;
+  if (keep > 0 && update > 0 && update % keep == 0) {
+    SaveCheckpoint(folder / ("checkpoint_u" + std::to_string(update) + ".ckpt"), checkpoint);
+  }
+}
+
 uint64_t EnvSeed(uint64_t seed, int n) {
   uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (static_cast<uint64_t>(n) + 1);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;

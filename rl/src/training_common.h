@@ -67,6 +67,12 @@ std::string RngToText(const std::mt19937_64& rng);
 /// The inverse. @throws InputError "<source>: rng: ..." for a malformed state.
 void RngFromText(std::mt19937_64& rng, const std::string& text, const std::string& source);
 
+/// Writes `checkpoint` to run_dir/checkpoint.ckpt and, when `update` is a multiple of
+/// options.keep_checkpoint_every_updates, also to run_dir/checkpoint_u<update>.ckpt (both
+/// atomically). Nothing when options.run_dir is empty.
+void WriteRunCheckpoint(const TrainerOptions& options, int64_t update,
+                        const Checkpoint& checkpoint);
+
 /// A seed for env n's episode-seed generator, decorrelated from the run seed (splitmix64).
 uint64_t EnvSeed(uint64_t seed, int n);
 

@@ -234,6 +234,30 @@ TEST(TrainerTest, StopThenResumeContinuesTheCurveWithoutDuplicates) {
   }
 }
 
+TEST(TrainerTest, KeepsTheCheckpointOfEveryNthUpdate) {
+  const auto dir = TempDir("keep");
+  TrainerOptions o = SmallRun(5);
+  o.run_dir = dir.string();
+  o.checkpoint_every_updates = 3;  // the kept updates need not be checkpoint updates
+  o.keep_checkpoint_every_updates = 2;
+  Trainer trainer(o, Factory());
+  trainer.Run();
+  for (int update = 1; update <= 5; ++update) {
+    const auto kept = dir / ("checkpoint_u" + std::to_string(update) + ".ckpt");
+    ASSERT_EQ(std::filesystem::exists(kept), update % 2 == 0) << kept;
+    if (update % 2 != 0) continue;
+    EXPECT_EQ(LoadCheckpoint(kept).progress.updates, update);
+  }
+  EXPECT_EQ(LoadCheckpoint(dir / Trainer::kCheckpointFile).progress.updates, 5);
+  // a kept checkpoint is a usable policy, and not the final one
+  Observation probe;
+  probe.Resize(BrightTargetEnv(SmallTask()).observation_spec());
+  for (size_t i = 0; i < probe.image.size(); ++i) probe.image[i] = float(i % 7) / 7.0f;
+  const auto kept = Policy::Load(dir / "checkpoint_u4.ckpt");
+  const auto last = Policy::Load(dir / Trainer::kCheckpointFile);
+  EXPECT_NE(kept->Act(probe, nullptr).continuous, last->Act(probe, nullptr).continuous);
+}
+
 TEST(TrainerTest, StartAndStopOnAThreadWritesACheckpoint) {
   const auto dir = TempDir("start_stop");
   TrainerOptions o = SmallRun(1000);

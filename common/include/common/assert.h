@@ -12,11 +12,11 @@ namespace asl::internal {
 [[noreturn]] void AssertionFailed(const char* condition, const char* file, int line);
 }  // namespace asl::internal
 
-#define ASL_DEMAND(condition)                                          \
-  do {                                                                 \
-    if (!(condition)) {                                                \
+#define ASL_DEMAND(condition)                                           \
+  do {                                                                  \
+    if (!(condition)) {                                                 \
       ::asl::internal::AssertionFailed(#condition, __FILE__, __LINE__); \
-    }                                                                  \
+    }                                                                   \
   } while (false)
 
 #ifdef ASL_ENABLE_ASSERT

@@ -1,12 +1,12 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <functional>
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace asl {
 
@@ -20,12 +20,12 @@ class JsonValue {
  public:
   JsonValue(const nlohmann::json& value, std::string source, std::string path);
 
-  double AsNumber() const;       ///< any finite JSON number
-  long long AsInteger() const;   ///< a JSON integer (1, not 1.5)
+  double AsNumber() const;      ///< any finite JSON number
+  long long AsInteger() const;  ///< a JSON integer (1, not 1.5)
   bool AsBool() const;
   std::string AsString() const;
-  JsonObject AsObject() const;   ///< @throws unless an object
-  JsonArray AsArray() const;     ///< @throws unless an array
+  JsonObject AsObject() const;  ///< @throws unless an object
+  JsonArray AsArray() const;    ///< @throws unless an array
   /// An array of exactly `count` finite numbers (count < 0: any length).
   std::vector<double> AsNumbers(int count = -1) const;
 

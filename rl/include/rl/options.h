@@ -151,7 +151,11 @@ struct TrainerOptions {
   /// 1 is safe, 2 can help on an otherwise idle machine
   int inference_threads = 1;
   int checkpoint_every_updates =
-      10;               ///< write run_dir/checkpoint.ckpt every N updates (and on stop)
+      10;  ///< write run_dir/checkpoint.ckpt every N updates (and on stop)
+  /// Also keep the checkpoint of every N-th update as run_dir/checkpoint_u<update>.ckpt (for
+  /// evaluating a run along the way, e.g. how many steps it needs to reach a level); 0: keep
+  /// none. Kept files are never overwritten by later updates.
+  int keep_checkpoint_every_updates = 0;
   std::string run_dir;  ///< folder for checkpoint and CSVs; empty: write nothing
   bool resume = false;  ///< continue from run_dir/checkpoint.ckpt when it exists
   NetworkOptions network;

@@ -1,17 +1,17 @@
 #pragma once
 
-#include <Eigen/Core>
-
 #include <array>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace asl::sim {
 
 /// An indexed triangle mesh in its own frame (m). Counter-clockwise winding seen from outside.
 struct TriangleMesh {
-  std::vector<Eigen::Vector3f> vertices;         ///< (num_vertices)
+  std::vector<Eigen::Vector3f> vertices;           ///< (num_vertices)
   std::vector<std::array<uint32_t, 3>> triangles;  ///< indices into vertices, (num_triangles)
 };
 
