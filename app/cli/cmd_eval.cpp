@@ -128,7 +128,9 @@ int RunEval(Arguments& arguments) {
   nlohmann::json collisions_by_what = nlohmann::json::object();
   for (const auto& [what, count] : hits) collisions_by_what[what] = count;
   if (json_output) {
+    const rl::TrainingProgress& trained = policy->progress();
     PrintJson({{"policy", policy_path.string()},
+               {"policy_trained", {{"updates", trained.updates}, {"env_steps", trained.env_steps}}},
                {"world", world_path},
                {"stochastic", stochastic},
                {"episodes", per_episode},

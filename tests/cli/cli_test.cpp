@@ -119,6 +119,8 @@ TEST(CliTest, EvalReportsWhatEachCollisionHit) {
   ASSERT_TRUE(r.exited);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json out = nlohmann::json::parse(r.out);
+  // the shipped policy is the fine-tuning run of 500,736 steps (docs/RESULTS.md)
+  EXPECT_EQ(out.at("policy_trained").at("env_steps").get<int64_t>(), 500'736);
   int collisions = 0;
   for (const nlohmann::json& episode : out.at("episodes")) {
     if (!episode.at("collision").get<bool>()) continue;
