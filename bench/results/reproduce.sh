@@ -6,7 +6,10 @@
 # budget-simple (RPPO and PPO for 2M steps, ~26 minutes each on a quiet 2-core machine, with
 # the checkpoints of updates 990 and 1480 kept), finetune-freeze and transfer-bound (after
 # budget-simple: fine-tuned from its RPPO and from scratch, both with --action-bound 1, 1M
-# steps, evaluated at updates 250, 500, 740 and the end) are run only when named.
+# steps, evaluated at updates 250, 500, 740 and the end) and transfer-4m (the same pair with a
+# 4M-step budget, ~85 minutes for the two side by side on 2 cores, checkpoints kept every ~250k
+# steps, each evaluated on 20 episodes (seed 1000) and on 100 other episodes (seed 3000), plus
+# both curves) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -91,6 +94,27 @@ for stage in "${stages[@]}"; do
         for ckpt in checkpoint_u250 checkpoint_u500 checkpoint_u740 checkpoint; do
           "$asl" eval --policy "$out/$run/$ckpt.ckpt" --world "$worlds/complex.json" --episodes 20 --json > "$out/eval_${run}_$ckpt.json"
         done
+      done ;;
+    transfer-4m)
+      # the updates kept: the first multiple of 10 at or past every 250k steps (as measured)
+      keep_checkpoints complex-ft-4m 250 500 740 980 1230 1480 1720 1960 2200 2450 2700 2940 3180 3430 3670 &
+      snapshot_ft=$!
+      keep_checkpoints complex-scratch-4m 250 500 740 980 1230 1470 1720 1960 2210 2450 2690 2940 3180 3430 3670 &
+      snapshot_scratch=$!
+      train complex-ft-4m finetune --from "$out/simple-rppo-2m/checkpoint.ckpt" --world "$worlds/complex.json" --action-bound 1 --steps 4000000 --seed 1 --actor-threads 1 --learner-threads 1 &
+      ft=$!
+      train complex-scratch-4m train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --action-bound 1 --steps 4000000 --seed 1 --actor-threads 1 --learner-threads 1
+      wait $ft $snapshot_ft $snapshot_scratch
+      for run in complex-ft-4m complex-scratch-4m; do
+        for ckpt in "$out/$run"/checkpoint_u*.ckpt "$out/$run/checkpoint.ckpt"; do
+          name=$(basename "$ckpt" .ckpt)
+          "$asl" eval --policy "$ckpt" --world "$worlds/complex.json" --episodes 20 --json > "$out/eval_${run}_$name.json"
+          "$asl" eval --policy "$ckpt" --world "$worlds/complex.json" --episodes 100 --seed 3000 --json > "$out/eval100_${run}_$name.json"
+        done
+      done
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_4m_$y.png" --title "complex.json, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+          "$out/complex-ft-4m=RPPO fine-tuned" "$out/complex-scratch-4m=RPPO from scratch"
       done ;;
     finetune-freeze)
       train complex-finetune-f100 finetune --from "$out/simple-rppo/checkpoint.ckpt" --freeze-trunk 100 --world "$worlds/complex.json" --steps $finetune_steps --seed 1
