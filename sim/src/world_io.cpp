@@ -242,7 +242,13 @@ bool Inside(const Bounds& bounds, const Eigen::Vector2d& p, double margin = 1e-9
 }
 
 std::string Point(const Eigen::Vector2d& p) {
-  return "(" + Number(p.x()) + ", " + Number(p.y()) + ")";
+  // appended piece by piece: `"(" + std::string` trips GCC 12's -Wrestrict false positive
+  std::string text = "(";
+  text += Number(p.x());
+  text += ", ";
+  text += Number(p.y());
+  text += ')';
+  return text;
 }
 
 // Cross-field checks that need the bounds; the per-field checks happen while reading.
