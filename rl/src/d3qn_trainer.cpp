@@ -438,9 +438,10 @@ RunSummary D3qnTrainer::Impl::Run() {
     }
     if (on_d3qn_update) on_d3qn_update(u);
     if (callbacks.on_update) callbacks.on_update(ToUpdateStats(u));
-    const bool keep_due = options.keep_checkpoint_every_updates > 0 &&
-                          u.update % options.keep_checkpoint_every_updates == 0;
-    if (u.update % options.checkpoint_every_updates == 0 || keep_due) WriteCheckpoint(u.update);
+    if (u.update % options.checkpoint_every_updates == 0 ||
+        internal::KeepsCheckpointAt(options, u.update)) {
+      WriteCheckpoint(u.update);
+    }
     if (summary.stopped) break;
   }
 

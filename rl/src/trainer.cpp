@@ -433,9 +433,10 @@ RunSummary Trainer::Impl::Run() {
       updates_csv.flush();
     }
     if (callbacks.on_update) callbacks.on_update(u);
-    const bool keep_due = options.keep_checkpoint_every_updates > 0 &&
-                          u.update % options.keep_checkpoint_every_updates == 0;
-    if (u.update % options.checkpoint_every_updates == 0 || keep_due) WriteCheckpoint(u.update);
+    if (u.update % options.checkpoint_every_updates == 0 ||
+        internal::KeepsCheckpointAt(options, u.update)) {
+      WriteCheckpoint(u.update);
+    }
   }
 
   WriteCheckpoint(0);

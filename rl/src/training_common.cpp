@@ -102,13 +102,17 @@ void RngFromText(std::mt19937_64& rng, const std::string& text, const std::strin
   if (!in) throw InputError(source + ": rng: malformed generator state (the file is damaged)");
 }
 
+bool KeepsCheckpointAt(const TrainerOptions& options, int64_t update) {
+  const int keep = options.keep_checkpoint_every_updates;
+  return keep > 0 && update > 0 && update % keep == 0;
+}
+
 void WriteRunCheckpoint(const TrainerOptions& options, int64_t update,
                         const Checkpoint& checkpoint) {
   if (options.run_dir.empty()) return;
   const std::filesystem::path folder(options.run_dir);
   SaveCheckpoint(folder / Trainer::kCheckpointFile, checkpoint);
-  const int keep = options.keep_checkpoint_every_updates;
-  if (keep > 0 && update > 0 && update % keep == 0) {
+  if (KeepsCheckpointAt(options, update)) {
     SaveCheckpoint(folder / ("checkpoint_u" + std::to_string(update) + ".ckpt"), checkpoint);
   }
 }

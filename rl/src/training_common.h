@@ -67,9 +67,11 @@ std::string RngToText(const std::mt19937_64& rng);
 /// The inverse. @throws InputError "<source>: rng: ..." for a malformed state.
 void RngFromText(std::mt19937_64& rng, const std::string& text, const std::string& source);
 
-/// Writes `checkpoint` to run_dir/checkpoint.ckpt and, when `update` is a multiple of
-/// options.keep_checkpoint_every_updates, also to run_dir/checkpoint_u<update>.ckpt (both
-/// atomically). Nothing when options.run_dir is empty.
+/// Whether the checkpoint of `update` is one to keep (options.keep_checkpoint_every_updates).
+bool KeepsCheckpointAt(const TrainerOptions& options, int64_t update);
+
+/// Writes `checkpoint` to run_dir/checkpoint.ckpt and, when KeepsCheckpointAt(update), also to
+/// run_dir/checkpoint_u<update>.ckpt (both atomically). Nothing when options.run_dir is empty.
 void WriteRunCheckpoint(const TrainerOptions& options, int64_t update,
                         const Checkpoint& checkpoint);
 
