@@ -40,7 +40,10 @@ double ClipAction(float a) { return std::isfinite(a) ? std::clamp(double(a), -1.
 ActiveSlamSession::ActiveSlamSession(const sim::WorldSpec& world, const sim::RobotModel& robot,
                                      std::unique_ptr<rl::Policy> policy,
                                      const ActiveSlamOptions& options)
-    : options_(options), policy_(std::move(policy)), action_rng_(options.seed ^ 0xa5a5a5a5ULL) {
+    : options_(options),
+      policy_(std::move(policy)),
+      action_rng_(options.seed ^ 0xa5a5a5a5ULL),
+      frontier_progress_(options.guidance.progress) {
   ThrowUnless(options_.max_time_s > 0.0, "active SLAM options: max_time_s must be > 0");
   ThrowUnless(options_.coverage_check_period_s > 0.0 && options_.coverage_patience_s > 0.0,
               "active SLAM options: coverage_check_period_s and coverage_patience_s must be > 0");
@@ -166,6 +169,12 @@ ActiveSlamSession::Guidance ActiveSlamSession::Guide(rl::Action& action) {
          ++attempt) {
       given_up_frontiers_.push_back(frontier_.waypoint_m);
       frontier_ = mapping::GuideToFrontier(map, robot_m, g.frontier, given_up_frontiers_);
+    }
+    // no closer for progress.timeout_s: give it up too, and start tracking the next one
+    if (frontier_progress_.Stalled(frontier_, now)) {
+      given_up_frontiers_.push_back(frontier_.goal_m);
+      frontier_ = mapping::GuideToFrontier(map, robot_m, g.frontier, given_up_frontiers_);
+      frontier_progress_.Stalled(frontier_, now);
     }
     explored_ = !frontier_.found;
   }
@@ -306,8 +315,13 @@ bool ActiveSlamSession::Shield(const std::vector<Eigen::Vector2d>& points,
     }
     return best;
   };
-  std::optional<std::pair<double, double>> chosen = nearest_clear(approach_mps);
-  if (!chosen && approach_mps > 0.0) chosen = nearest_clear(0.0);
+  // with a moving return close, no arc may be clear of everywhere it could be by then: assume
+  // it slower rather than ignore it at once
+  std::optional<std::pair<double, double>> chosen;
+  for (const double fraction : {1.0, 0.5, 0.25, 0.0}) {
+    chosen = nearest_clear(fraction * approach_mps);
+    if (chosen || approach_mps <= 0.0) break;
+  }
   if (!chosen) {
     // boxed in: the command that keeps the most room in the next second
     double most_room = -std::numeric_limits<double>::infinity();

@@ -39,6 +39,9 @@ struct FrontierGuidanceOptions {
   /// unknown cell behind a grazing wall, say): it is given up (FrontierOptions::exclusion_radius_m
   /// around it), or the robot would circle it.
   double frontier_reached_m = 0.35;
+  /// A frontier whose path has not got shorter for a while is given up too (the robot circles
+  /// in front of it: a turn it cannot make beside a wall, say).
+  mapping::FrontierProgressOptions progress;
   /// The guide's turn rate is gain × heading error to the waypoint (1/s), within ω's range.
   double heading_gain = 1.5;
   /// The policy's share of the action grows linearly from 0 to 1 as the free distance ahead
@@ -194,6 +197,7 @@ class ActiveSlamSession {
   std::vector<std::pair<double, double>> coverage_history_;  ///< (time_s, coverage)
   double next_coverage_check_s_ = 0.0;
   mapping::FrontierGuidance frontier_;
+  mapping::FrontierProgress frontier_progress_;
   std::vector<Eigen::Vector2d> given_up_frontiers_;  ///< map frame (m)
   /// The lidar returns of the last control steps in the map frame, oldest first (m).
   std::deque<std::vector<Eigen::Vector2d>> recent_scans_m_;

@@ -2,14 +2,16 @@
 # Regenerates the runs, evaluations and figures of docs/RESULTS.md. Usage:
 #   bench/results/reproduce.sh BUILD_DIR OUT_DIR [stage...]
 # BUILD_DIR holds app/asl and app/asl-figures (e.g. build/release); stages, in order (default
-# all): train-simple ppo-simple d3qn-simple conv-simple finetune-complex scratch-complex eval explore figures export;
-# budget-simple (RPPO and PPO for 2M steps, ~26 minutes each on a quiet 2-core machine, with
-# the checkpoints of updates 990 and 1480 kept), finetune-freeze and transfer-bound (after
-# budget-simple: fine-tuned from its RPPO and from scratch, both with --action-bound 1, 1M
-# steps, evaluated at updates 250, 500, 740 and the end) and transfer-4m (the same pair with a
-# 4M-step budget, ~85 minutes for the two side by side on 2 cores, checkpoints kept every ~250k
-# steps, each evaluated on 20 episodes (seed 1000) and on 100 other episodes (seed 3000), plus
-# both curves) are run only when named.
+# all): train-simple ppo-simple d3qn-simple conv-simple finetune-complex scratch-complex
+# budget-simple transfer-4m eval export explore figures.
+# budget-simple: RPPO and PPO for 2M steps, ~26 minutes each on a quiet 2-core machine, with
+# the checkpoints of updates 990 and 1480 kept. transfer-4m (after budget-simple): fine-tuned
+# from its RPPO and from scratch, both with --action-bound 1, a 4M-step budget, ~85 minutes for
+# the two side by side on 2 cores, checkpoints kept every ~250k steps, each evaluated on 20
+# episodes (seed 1000) and on 100 other episodes (seed 3000), plus both curves; its fine-tuned
+# run is the shipped policy (export), which explore drives. finetune-freeze and transfer-bound
+# (after budget-simple: the same pair with a 1M-step budget, evaluated at updates 250, 500, 740
+# and the end) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -19,7 +21,7 @@ build=${1:?build folder with app/asl}
 out=${2:?output folder}
 shift 2
 stages=("$@")
-[[ ${#stages[@]} -eq 0 ]] && stages=(train-simple ppo-simple d3qn-simple conv-simple finetune-complex scratch-complex eval explore figures export)
+[[ ${#stages[@]} -eq 0 ]] && stages=(train-simple ppo-simple d3qn-simple conv-simple finetune-complex scratch-complex budget-simple transfer-4m eval export explore figures)
 asl="$build/app/asl"
 figures="$build/app/asl-figures"
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -131,9 +133,20 @@ for stage in "${stages[@]}"; do
         "$asl" eval --policy "$out/$run/checkpoint.ckpt" --world "$worlds/complex.json" --episodes 20 --json > "$out/eval_$run.json"
       done ;;
     explore)
+      # the shipped policy (export) in the three worlds: the hybrid and the policy alone on seed
+      # 1, then the hybrid on seeds 2-10 of unknown.json and 2-5 of complex.json, and the policy
+      # alone on seeds 2-5 of unknown.json
+      policy="$out/rppo_simple_to_complex.ckpt"
       for world in simple complex unknown; do
-        "$asl" explore --world "$worlds/$world.json" --policy "$out/complex-finetune/checkpoint.ckpt" --seconds 300 --seed 1 --out "$out/explore_$world" --json > "$out/explore_$world.json"
-        "$asl" explore --guidance none --world "$worlds/$world.json" --policy "$out/complex-finetune/checkpoint.ckpt" --seconds 300 --seed 1 --out "$out/explore_${world}_alone" --json > "$out/explore_${world}_alone.json"
+        "$asl" explore --world "$worlds/$world.json" --policy "$policy" --seconds 300 --seed 1 --out "$out/explore_$world" --json > "$out/explore_$world.json"
+        "$asl" explore --guidance none --world "$worlds/$world.json" --policy "$policy" --seconds 300 --seed 1 --out "$out/explore_${world}_alone" --json > "$out/explore_${world}_alone.json"
+      done
+      for seed in 2 3 4 5 6 7 8 9 10; do
+        "$asl" explore --world "$worlds/unknown.json" --policy "$policy" --seconds 300 --seed $seed --out "$out/explore_unknown_s$seed" --json > "$out/explore_unknown_s$seed.json"
+      done
+      for seed in 2 3 4 5; do
+        "$asl" explore --world "$worlds/complex.json" --policy "$policy" --seconds 300 --seed $seed --out "$out/explore_complex_s$seed" --json > "$out/explore_complex_s$seed.json"
+        "$asl" explore --guidance none --world "$worlds/unknown.json" --policy "$policy" --seconds 300 --seed $seed --out "$out/explore_unknown_alone_s$seed" --json > "$out/explore_unknown_alone_s$seed.json"
       done ;;
     figures)
       "$figures" curves --out "$out/fig11_returns.png" --title "Episode return: separable vs conventional 3x3 conv" --window 100 --max-x $table2_steps \
@@ -153,8 +166,9 @@ for stage in "${stages[@]}"; do
         cp "$out/explore_$world/map.png" "$out/explore_${world}_map.png"
       done ;;
     export)
-      # the shipped policy: the fine-tuned network without its optimiser state
-      "$asl" export-policy --from "$out/complex-finetune/checkpoint.ckpt" --out "$out/rppo_simple_to_complex.ckpt" --json ;;
+      # the shipped policy: the final checkpoint of the 4M-step fine-tuning run (transfer-4m)
+      # without its optimiser state
+      "$asl" export-policy --from "$out/complex-ft-4m/checkpoint.ckpt" --out "$out/rppo_simple_to_complex.ckpt" --json ;;
     *) echo "unknown stage $stage" >&2; exit 2 ;;
   esac
 done

@@ -166,29 +166,69 @@ FrontierGuidance GuideToFrontier(const TrinaryMap& map, const Eigen::Vector2d& r
   }
   if (start < 0) return guidance;
 
-  // walk down the distance field for lookahead_m (or to the frontier)
+  // walk down the distance field: the waypoint lookahead_m along, the goal at its end
   guidance.found = true;
   guidance.path_length_m = distance[size_t(start)];
-  int cell = start;
-  double walked = 0.0;
-  while (distance[size_t(cell)] > 0.0 && walked < options.lookahead_m) {
-    int next = cell;
-    double next_d = distance[size_t(cell)];
-    double step = 0.0;
-    for (int k = 0; k < 8; ++k) {
-      const int nx = cell % w + kDx[k], ny = cell / w + kDy[k];
-      if (!inside(nx, ny) || distance[index(nx, ny)] >= next_d) continue;
-      next = int(index(nx, ny));
-      next_d = distance[size_t(next)];
-      step = kStep[k] * res;
+  const auto descend = [&](int cell, double length_m) {
+    double walked = 0.0;
+    while (distance[size_t(cell)] > 0.0 && walked < length_m) {
+      int next = cell;
+      double next_d = distance[size_t(cell)];
+      double step = 0.0;
+      for (int k = 0; k < 8; ++k) {
+        const int nx = cell % w + kDx[k], ny = cell / w + kDy[k];
+        if (!inside(nx, ny) || distance[index(nx, ny)] >= next_d) continue;
+        next = int(index(nx, ny));
+        next_d = distance[size_t(next)];
+        step = kStep[k] * res;
+      }
+      if (next == cell) break;
+      cell = next;
+      walked += step;
     }
-    if (next == cell) break;
-    cell = next;
-    walked += step;
-  }
-  guidance.waypoint_m = {map.origin.x + (cell % w + 0.5) * res,
-                         map.origin.y + (cell / w + 0.5) * res};
+    return cell;
+  };
+  const auto centre = [&](int cell) {
+    return Eigen::Vector2d(map.origin.x + (cell % w + 0.5) * res,
+                           map.origin.y + (cell / w + 0.5) * res);
+  };
+  const int waypoint = descend(start, options.lookahead_m);
+  guidance.waypoint_m = centre(waypoint);
+  guidance.goal_m = centre(descend(waypoint, kInf));
   return guidance;
+}
+
+FrontierProgress::FrontierProgress(const FrontierProgressOptions& options) : options_(options) {
+  const auto check = [](bool ok, const std::string& field, const std::string& rule) {
+    if (!ok) throw InputError("frontier progress options: " + field + ": " + rule);
+  };
+  check(std::isfinite(options.timeout_s) && options.timeout_s > 0, "timeout_s", "must be > 0 (s)");
+  check(std::isfinite(options.min_progress_m) && options.min_progress_m >= 0, "min_progress_m",
+        "must be >= 0 (m)");
+  check(std::isfinite(options.same_goal_m) && options.same_goal_m >= 0, "same_goal_m",
+        "must be >= 0 (m)");
+}
+
+bool FrontierProgress::Stalled(const FrontierGuidance& plan, double now_s) {
+  if (!plan.found) {
+    tracking_ = false;
+    return false;
+  }
+  if (!tracking_ || (plan.goal_m - goal_m_).norm() > options_.same_goal_m) {
+    tracking_ = true;
+    goal_m_ = plan.goal_m;
+    best_path_length_m_ = plan.path_length_m;
+    best_since_s_ = now_s;
+    return false;
+  }
+  if (plan.path_length_m <= best_path_length_m_ - options_.min_progress_m) {
+    best_path_length_m_ = plan.path_length_m;
+    best_since_s_ = now_s;
+    return false;
+  }
+  if (now_s - best_since_s_ < options_.timeout_s) return false;
+  tracking_ = false;
+  return true;
 }
 
 }  // namespace asl::mapping

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -139,10 +140,14 @@ TEST(ActiveSlamSessionTest, TeleopCanStandStillAndReverse) {
 
 // The hybrid (frontier planner on the SLAM map, policy near obstacles, shield) explores the
 // unknown world: the bounds (coverage >= 90 %, IoU >= 0.8, no collision in 5 minutes),
-// and it ends because nothing reachable is left unmapped.
-TEST(ActiveSlamSessionTest, FrontierGuidanceMapsTheUnknownWorld) {
+// and it ends because nothing reachable is left unmapped. On seed 1 the robot circled for a
+// minute in front of a frontier beside a wall until the guidance gave up goals it made no
+// progress towards (FrontierGuidanceOptions::progress).
+class FrontierGuidanceSeedTest : public ::testing::TestWithParam<uint64_t> {};
+
+TEST_P(FrontierGuidanceSeedTest, FrontierGuidanceMapsTheUnknownWorld) {
   ActiveSlamOptions options;
-  options.seed = 2;
+  options.seed = GetParam();
   const auto session = ShippedPolicySession(options);
   while (!session->done()) session->Step();
   const nlohmann::json metrics = session->Metrics();
@@ -154,6 +159,11 @@ TEST(ActiveSlamSessionTest, FrontierGuidanceMapsTheUnknownWorld) {
   EXPECT_EQ(session->stop_reason().rfind("explored", 0), 0u) << session->stop_reason();
   EXPECT_EQ(metrics["guidance"], "frontier");
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, FrontierGuidanceSeedTest, ::testing::Values(1u, 2u),
+                         [](const ::testing::TestParamInfo<uint64_t>& param_info) {
+                           return "seed" + std::to_string(param_info.param);
+                         });
 
 // The policy alone (the paper's setting) maps much less of it in the same minute.
 TEST(ActiveSlamSessionTest, ThePolicyAloneCoversLessInTheSameTime) {

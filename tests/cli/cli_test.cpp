@@ -107,20 +107,20 @@ TEST(CliTest, SlamEvalRunsInALeanProcess) {
 }
 
 TEST(CliTest, EvalReportsWhatEachCollisionHit) {
-  // the shipped policy in complex.json, 6 short episodes of the default evaluation seed: two of
-  // them end on a collision (a cabinet, then a moving column)
+  // the shipped policy in complex.json, 12 short episodes of evaluation seed 3000: two of them
+  // end on a collision, both with a moving column (episodes 9 and 12, after 19 and 23 steps)
   const TempDir dir;
   const Result r =
       RunAsl({"eval", "--policy",
               (kSource / "assets" / "policies" / "rppo_simple_to_complex.ckpt").string(), "--world",
-              (kSource / "assets" / "worlds" / "complex.json").string(), "--episodes", "6",
-              "--max-steps", "150", "--csv", "episodes.csv", "--json"},
+              (kSource / "assets" / "worlds" / "complex.json").string(), "--episodes", "12",
+              "--max-steps", "60", "--seed", "3000", "--csv", "episodes.csv", "--json"},
              dir.path());
   ASSERT_TRUE(r.exited);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json out = nlohmann::json::parse(r.out);
-  // the shipped policy is the fine-tuning run of 500,736 steps (docs/RESULTS.md)
-  EXPECT_EQ(out.at("policy_trained").at("env_steps").get<int64_t>(), 500'736);
+  // the shipped policy is the final checkpoint of the 4M-step fine-tuning run (docs/RESULTS.md)
+  EXPECT_EQ(out.at("policy_trained").at("env_steps").get<int64_t>(), 4'000'768);
   int collisions = 0;
   for (const nlohmann::json& episode : out.at("episodes")) {
     if (!episode.at("collision").get<bool>()) continue;
@@ -154,7 +154,7 @@ TEST(CliTest, EvalReportsWhatEachCollisionHit) {
     for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
     if (fields.size() > 3 && fields[3] == "1") ++csv_collisions;
   }
-  EXPECT_EQ(rows, 6);
+  EXPECT_EQ(rows, 12);
   EXPECT_EQ(csv_collisions, collisions);
 }
 

@@ -69,8 +69,8 @@ TEST_P(CorpusReplayTest, EveryInputIsReadOrRejectedWithInputError) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, CorpusReplayTest, testing::ValuesIn(Targets()),
-                         [](const testing::TestParamInfo<Target>& info) {
-                           return info.param.name;
+                         [](const testing::TestParamInfo<Target>& param_info) {
+                           return param_info.param.name;
                          });
 
 // The valid seeds parse, with the content they were written with.

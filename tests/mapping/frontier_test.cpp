@@ -57,6 +57,9 @@ TEST(FrontierTest, CorridorLeadsStraightToTheUnknownEnd) {
   // the waypoint is 0.8 m ahead along +x (± one cell), on the corridor's row band
   EXPECT_NEAR(g.waypoint_m.x() - robot.x(), 0.8, kRes + 1e-9);
   EXPECT_NEAR(g.waypoint_m.y(), robot.y(), 2 * kRes);
+  // the goal is the frontier cell the path ends at: the column x = 79, near the robot's row
+  EXPECT_NEAR(g.goal_m.x(), Center(map, 79, 20).x(), 1e-9);
+  EXPECT_NEAR(g.goal_m.y(), robot.y(), 2 * kRes);
 }
 
 TEST(FrontierTest, ClosedRoomHasNoFrontier) {
@@ -141,6 +144,70 @@ TEST(FrontierTest, RejectsBadOptions) {
         GuideToFrontier(map, {0, 0}, options);
       },
       ::testing::ThrowsMessage<InputError>(HasSubstr("clearance_m")));
+}
+
+// A plan towards `goal_m` with a path of `length_m`, as GuideToFrontier would report it.
+FrontierGuidance Plan(Eigen::Vector2d goal_m, double length_m) {
+  FrontierGuidance plan;
+  plan.found = true;
+  plan.goal_m = goal_m;
+  plan.path_length_m = length_m;
+  return plan;
+}
+
+TEST(FrontierProgressTest, GivesUpAGoalThePathDoesNotShortenTowards) {
+  FrontierProgressOptions options;
+  options.timeout_s = 10.0;
+  options.min_progress_m = 0.25;
+  FrontierProgress progress(options);
+  const Eigen::Vector2d goal(2.0, 1.0);
+  // circling in front of it: the path stays about 0.6 m long, the goal moves by a cell or two
+  for (int t = 0; t < 10; ++t) {
+    const Eigen::Vector2d jitter(0.05 * (t % 3), -0.05 * (t % 2));
+    EXPECT_FALSE(progress.Stalled(Plan(goal + jitter, 0.6 + 0.1 * (t % 2)), t)) << "t = " << t;
+  }
+  EXPECT_TRUE(progress.Stalled(Plan(goal, 0.6), 10.0));
+  // after giving up, the next plan starts over (a fresh 10 s for the next goal)
+  EXPECT_FALSE(progress.Stalled(Plan({-3.0, 0.0}, 4.0), 11.0));
+  EXPECT_FALSE(progress.Stalled(Plan({-3.0, 0.0}, 4.0), 20.0));
+  EXPECT_TRUE(progress.Stalled(Plan({-3.0, 0.0}, 4.0), 21.0));
+}
+
+TEST(FrontierProgressTest, ProgressOrANewGoalRestartsTheClock) {
+  FrontierProgressOptions options;
+  options.timeout_s = 10.0;
+  options.min_progress_m = 0.25;
+  options.same_goal_m = 0.5;
+  FrontierProgress progress(options);
+  const Eigen::Vector2d goal(2.0, 1.0);
+  EXPECT_FALSE(progress.Stalled(Plan(goal, 3.0), 0.0));
+  // slow but steady: 0.3 m shorter every 8 s is progress
+  for (int k = 1; k <= 5; ++k) {
+    EXPECT_FALSE(progress.Stalled(Plan(goal, 3.0 - 0.3 * k), 8.0 * k)) << "k = " << k;
+  }
+  // less than min_progress_m is not: given up 10 s after the last real progress (t = 40 s)
+  EXPECT_FALSE(progress.Stalled(Plan(goal, 1.4), 49.0));
+  EXPECT_TRUE(progress.Stalled(Plan(goal, 1.4), 50.0));
+  // a goal 0.6 m away from the tracked one is another frontier: its own clock
+  EXPECT_FALSE(progress.Stalled(Plan(goal, 2.0), 51.0));
+  EXPECT_FALSE(progress.Stalled(Plan(goal + Eigen::Vector2d(0.6, 0.0), 2.0), 60.0));
+  EXPECT_FALSE(progress.Stalled(Plan(goal + Eigen::Vector2d(0.6, 0.0), 2.0), 69.0));
+  // no frontier at all (explored, or none reachable) forgets the goal
+  EXPECT_FALSE(progress.Stalled(FrontierGuidance{}, 69.5));
+  EXPECT_FALSE(progress.Stalled(Plan(goal + Eigen::Vector2d(0.6, 0.0), 2.0), 75.0));
+  EXPECT_FALSE(progress.Stalled(Plan(goal + Eigen::Vector2d(0.6, 0.0), 2.0), 84.0));
+  EXPECT_TRUE(progress.Stalled(Plan(goal + Eigen::Vector2d(0.6, 0.0), 2.0), 85.0));
+}
+
+TEST(FrontierProgressTest, RejectsBadOptions) {
+  FrontierProgressOptions options;
+  options.timeout_s = 0.0;
+  EXPECT_THAT([&] { FrontierProgress{options}; },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("timeout_s")));
+  options = {};
+  options.min_progress_m = -0.1;
+  EXPECT_THAT([&] { FrontierProgress{options}; },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("min_progress_m")));
 }
 
 }  // namespace

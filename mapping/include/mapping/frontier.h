@@ -33,6 +33,7 @@ struct FrontierOptions {
 struct FrontierGuidance {
   bool found = false;                ///< a traversable path to a frontier exists
   Eigen::Vector2d waypoint_m{0, 0};  ///< map frame: lookahead_m along that path (m)
+  Eigen::Vector2d goal_m{0, 0};      ///< map frame: the frontier cell that path ends at (m)
   double path_length_m = 0.0;        ///< length of the shortest path to the nearest frontier (m)
   int frontier_cells = 0;            ///< frontier cells in the clusters kept
   int clusters = 0;                  ///< frontier clusters kept
@@ -48,5 +49,36 @@ struct FrontierGuidance {
 FrontierGuidance GuideToFrontier(const TrinaryMap& map, const Eigen::Vector2d& robot_m,
                                  const FrontierOptions& options = {},
                                  const std::vector<Eigen::Vector2d>& excluded_m = {});
+
+/// When to give up a frontier the robot is not getting closer to: a driver that cannot follow
+/// the path (a turn it cannot make beside a wall, a gap the lidar sees but the robot does not
+/// fit through) would otherwise circle in front of it for as long as the frontier stays.
+struct FrontierProgressOptions {
+  /// Give the goal up after this long without `min_progress_m` of progress (s).
+  double timeout_s = 15.0;
+  /// The path to the goal must get this much shorter (m) to count as progress.
+  double min_progress_m = 0.25;
+  /// Goals this close to the one being tracked (m) count as the same frontier.
+  double same_goal_m = 0.5;
+};
+
+/// Tracks the progress towards the frontier goal over successive plans.
+class FrontierProgress {
+ public:
+  /// @throws InputError for options out of range (timeout <= 0, negative distances).
+  explicit FrontierProgress(const FrontierProgressOptions& options = {});
+
+  /// Feeds the plan made at `now_s` (s); true when its goal has seen no progress for
+  /// timeout_s, and should be given up. A plan without a frontier, or with a new goal, starts
+  /// over.
+  bool Stalled(const FrontierGuidance& plan, double now_s);
+
+ private:
+  FrontierProgressOptions options_;
+  bool tracking_ = false;
+  Eigen::Vector2d goal_m_{0, 0};
+  double best_path_length_m_ = 0.0;
+  double best_since_s_ = 0.0;
+};
 
 }  // namespace asl::mapping
