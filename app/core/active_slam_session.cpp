@@ -50,6 +50,8 @@ ActiveSlamSession::ActiveSlamSession(const sim::WorldSpec& world, const sim::Rob
   const FrontierGuidanceOptions& g = options_.guidance;
   ThrowUnless(g.replan_period_s > 0.0 && std::isfinite(g.replan_period_s),
               "active SLAM options: guidance.replan_period_s must be > 0 (s)");
+  ThrowUnless(g.recovery_s >= 0.0 && std::isfinite(g.recovery_s),
+              "active SLAM options: guidance.recovery_s must be >= 0 (s)");
   ThrowUnless(g.frontier_reached_m >= 0.0 && std::isfinite(g.frontier_reached_m) &&
                   g.shield_horizon_s > 0.0 && std::isfinite(g.shield_horizon_s) &&
                   g.shield_margin_m >= 0.0 && g.shield_obstacle_speed_mps >= 0.0 &&
@@ -170,11 +172,21 @@ ActiveSlamSession::Guidance ActiveSlamSession::Guide(rl::Action& action) {
       given_up_frontiers_.push_back(frontier_.waypoint_m);
       frontier_ = mapping::GuideToFrontier(map, robot_m, g.frontier, given_up_frontiers_);
     }
-    // no closer for progress.timeout_s: give it up too, and start tracking the next one
+    // no closer for progress.timeout_s: the guide drives alone for a while; no closer after
+    // that either: give it up, and start tracking the next one
     if (frontier_progress_.Stalled(frontier_, now)) {
-      given_up_frontiers_.push_back(frontier_.goal_m);
-      frontier_ = mapping::GuideToFrontier(map, robot_m, g.frontier, given_up_frontiers_);
-      frontier_progress_.Stalled(frontier_, now);
+      const bool recovered_before =
+          recovery_goal_m_ &&
+          (frontier_.goal_m - *recovery_goal_m_).norm() <= g.progress.same_goal_m;
+      if (!recovered_before) {
+        recovery_goal_m_ = frontier_.goal_m;
+        recovery_until_s_ = now + g.recovery_s;
+      } else {
+        given_up_frontiers_.push_back(frontier_.goal_m);
+        recovery_goal_m_.reset();
+        frontier_ = mapping::GuideToFrontier(map, robot_m, g.frontier, given_up_frontiers_);
+        frontier_progress_.Stalled(frontier_, now);
+      }
     }
     explored_ = !frontier_.found;
   }
@@ -239,6 +251,7 @@ ActiveSlamSession::Guidance ActiveSlamSession::Guide(rl::Action& action) {
   double share =
       std::clamp((g.policy_far_m - ahead) / (g.policy_far_m - g.policy_near_m), 0.0, 1.0);
   if (around < g.policy_all_around_m) share = 1.0;
+  if (now < recovery_until_s_) share = 0.0;
 
   // the guide: turn towards the waypoint, slow down while the heading is far off
   const double error = std::remainder(

@@ -39,9 +39,13 @@ struct FrontierGuidanceOptions {
   /// unknown cell behind a grazing wall, say): it is given up (FrontierOptions::exclusion_radius_m
   /// around it), or the robot would circle it.
   double frontier_reached_m = 0.35;
-  /// A frontier whose path has not got shorter for a while is given up too (the robot circles
-  /// in front of it: a turn it cannot make beside a wall, say).
+  /// When the path to a frontier has not got shorter for `progress.timeout_s`, the guide first
+  /// drives alone (the policy's share 0, the shield still on) for `recovery_s` (s): the policy
+  /// can keep the robot circling in a pocket between obstacles, where its share is 1. If the
+  /// path still does not get shorter in the next `progress.timeout_s`, the frontier is given
+  /// up (a turn the robot cannot make beside a wall, a gap it does not fit through).
   mapping::FrontierProgressOptions progress;
+  double recovery_s = 10.0;
   /// The guide's turn rate is gain × heading error to the waypoint (1/s), within ω's range.
   double heading_gain = 1.5;
   /// The policy's share of the action grows linearly from 0 to 1 as the free distance ahead
@@ -198,6 +202,9 @@ class ActiveSlamSession {
   double next_coverage_check_s_ = 0.0;
   mapping::FrontierGuidance frontier_;
   mapping::FrontierProgress frontier_progress_;
+  /// The goal the guide last drove alone towards, and until when (s).
+  std::optional<Eigen::Vector2d> recovery_goal_m_;
+  double recovery_until_s_ = -1.0;
   std::vector<Eigen::Vector2d> given_up_frontiers_;  ///< map frame (m)
   /// The lidar returns of the last control steps in the map frame, oldest first (m).
   std::deque<std::vector<Eigen::Vector2d>> recent_scans_m_;

@@ -9,9 +9,10 @@
 # from its RPPO and from scratch, both with --action-bound 1, a 4M-step budget, ~85 minutes for
 # the two side by side on 2 cores, checkpoints kept every ~250k steps, each evaluated on 20
 # episodes (seed 1000) and on 100 other episodes (seed 3000), plus both curves; its fine-tuned
-# run is the shipped policy (export), which explore drives. finetune-freeze and transfer-bound
+# run is the shipped policy (export), which explore drives. finetune-freeze, transfer-bound
 # (after budget-simple: the same pair with a 1M-step budget, evaluated at updates 250, 500, 740
-# and the end) are run only when named.
+# and the end) and transfer-lr (transfer-4m's fine-tuning with half the learning rate, 2M
+# steps) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -117,6 +118,13 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/transfer_4m_$y.png" --title "complex.json, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/complex-ft-4m=RPPO fine-tuned" "$out/complex-scratch-4m=RPPO from scratch"
+      done ;;
+    transfer-lr)
+      # transfer-4m's fine-tuning with half the learning rate, a 2M-step budget, every 122nd
+      # update's checkpoint kept and evaluated on the 100 episodes of seed 3000
+      train complex-ft-lrhalf finetune --from "$out/simple-rppo-2m/checkpoint.ckpt" --world "$worlds/complex.json" --config "$root/bench/results/configs/finetune_lr_half.json" --action-bound 1 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 122
+      for ckpt in "$out/complex-ft-lrhalf"/checkpoint_u*.ckpt "$out/complex-ft-lrhalf/checkpoint.ckpt"; do
+        "$asl" eval --policy "$ckpt" --world "$worlds/complex.json" --episodes 100 --seed 3000 --json > "$out/eval100_complex-ft-lrhalf_$(basename "$ckpt" .ckpt).json"
       done ;;
     finetune-freeze)
       train complex-finetune-f100 finetune --from "$out/simple-rppo/checkpoint.ckpt" --freeze-trunk 100 --world "$worlds/complex.json" --steps $finetune_steps --seed 1

@@ -140,9 +140,11 @@ TEST(ActiveSlamSessionTest, TeleopCanStandStillAndReverse) {
 
 // The hybrid (frontier planner on the SLAM map, policy near obstacles, shield) explores the
 // unknown world: the bounds (coverage >= 90 %, IoU >= 0.8, no collision in 5 minutes),
-// and it ends because nothing reachable is left unmapped. On seed 1 the robot circled for a
-// minute in front of a frontier beside a wall until the guidance gave up goals it made no
-// progress towards (FrontierGuidanceOptions::progress).
+// and it ends because nothing reachable is left unmapped. Seed 1 circled for a minute in front
+// of a frontier beside a wall (76 %) before the guidance gave up goals it made no progress
+// towards; seed 18 then stalled in a pocket between a box, a cabinet and the wall, where the
+// policy drives alone, and gave up the real frontiers (76 %) until the guide first drove alone
+// for a while (FrontierGuidanceOptions::progress, recovery_s).
 class FrontierGuidanceSeedTest : public ::testing::TestWithParam<uint64_t> {};
 
 TEST_P(FrontierGuidanceSeedTest, FrontierGuidanceMapsTheUnknownWorld) {
@@ -160,7 +162,7 @@ TEST_P(FrontierGuidanceSeedTest, FrontierGuidanceMapsTheUnknownWorld) {
   EXPECT_EQ(metrics["guidance"], "frontier");
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, FrontierGuidanceSeedTest, ::testing::Values(1u, 2u),
+INSTANTIATE_TEST_SUITE_P(Seeds, FrontierGuidanceSeedTest, ::testing::Values(1u, 2u, 18u),
                          [](const ::testing::TestParamInfo<uint64_t>& param_info) {
                            return "seed" + std::to_string(param_info.param);
                          });

@@ -1,9 +1,13 @@
 #include "rl/options.h"
 
+#include <filesystem>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/json_reader.h"
 
 namespace asl::rl {
 namespace {
@@ -47,6 +51,25 @@ TEST(OptionsTest, ValidateNamesTheField) {
   TrainerOptions p;
   p.ppo.clip_epsilon_final = 0.3;
   EXPECT_THAT([&] { Validate(p); }, ThrowsMessage<InputError>(HasSubstr("ppo.clip_epsilon_final")));
+}
+
+// Every trainer config shipped with the repository (bench/results/configs, used by
+// bench/results/reproduce.sh) parses strictly and passes Validate.
+TEST(OptionsTest, EveryShippedConfigLoads) {
+  const std::filesystem::path folder =
+      std::filesystem::path(ASL_SOURCE_DIR) / "bench" / "results" / "configs";
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (entry.path().extension() != ".json") continue;
+    SCOPED_TRACE(entry.path().string());
+    const std::string source = entry.path().string();
+    TrainerOptions options;
+    EXPECT_NO_THROW(
+        options = TrainerOptionsFromJson(ParseJsonText(ReadFile(entry.path()), source), source));
+    EXPECT_NO_THROW(Validate(options));
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 1) << "no trainer configs in " << folder;
 }
 
 }  // namespace
