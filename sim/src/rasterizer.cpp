@@ -248,14 +248,14 @@ void Rasterizer::DrawTriangle(const Eigen::Vector3f& a, const Eigen::Vector3f& b
     if (lo > hi) continue;
     const size_t row = static_cast<size_t>(v) * k.width;
     float* __restrict z = depth_row + row;
-    uint32_t* __restrict c = color_row + row;
+    uint32_t* __restrict px = color_row + row;
     const float start = dz_dx * (lo + 0.5f) + dz_dy * py + dz_0;
     // branch-free so that the compiler vectorizes the z-test
     for (int u = lo; u <= hi; ++u) {
       const float inverse = start + dz_dx * static_cast<float>(u - lo);
       const bool closer = inverse > z[u];
       z[u] = closer ? inverse : z[u];
-      c[u] = closer ? color : c[u];
+      px[u] = closer ? color : px[u];
     }
   }
 }
