@@ -48,11 +48,14 @@ EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOption
     result.episodes.push_back(episode);
   }
   const double n = static_cast<double>(result.episodes.size());
+  int collisions = 0;
   for (const EvaluatedEpisode& e : result.episodes) {
     result.mean_return += e.episode_return / n;
-    result.collision_rate += (e.collision ? 1.0 : 0.0) / n;
     result.mean_length += e.length / n;
+    if (e.collision) ++collisions;
   }
+  // a count over n, not a sum of 1/n: 100 of 100 is 1 and 7 of 100 is 0.07 exactly as printed
+  result.collision_rate = collisions / n;
   for (const EvaluatedEpisode& e : result.episodes) {
     result.std_return +=
         (e.episode_return - result.mean_return) * (e.episode_return - result.mean_return) / n;

@@ -132,6 +132,7 @@ TEST(CliTest, EvalReportsWhatEachCollisionHit) {
     EXPECT_LE(bearing, 180.0);
   }
   ASSERT_GE(collisions, 1) << "the seed no longer gives a collision: pick another";
+  EXPECT_EQ(out.at("collision_rate").get<double>(), collisions / 12.0);
   int counted = 0;
   for (const auto& [what, count] : out.at("collisions_by_what").items()) {
     EXPECT_FALSE(what.empty());
