@@ -11,8 +11,9 @@
 # episodes (seed 1000) and on 100 other episodes (seed 3000), plus both curves; its fine-tuned
 # run is the shipped policy (export), which explore drives. finetune-freeze, transfer-bound
 # (after budget-simple: the same pair with a 1M-step budget, evaluated at updates 250, 500, 740
-# and the end) and transfer-lr (transfer-4m's fine-tuning with half the learning rate, 2M
-# steps) are run only when named.
+# and the end), transfer-lr (transfer-4m's fine-tuning with half the learning rate, 2M
+# steps) and algos-complex (PPO and D3QN from scratch on complex.json beside transfer-4m's
+# RPPO, 4M steps) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -118,6 +119,23 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/transfer_4m_$y.png" --title "complex.json, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/complex-ft-4m=RPPO fine-tuned" "$out/complex-scratch-4m=RPPO from scratch"
+      done ;;
+    algos-complex)
+      # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
+      # its RPPO from scratch; every 245th update's checkpoint kept and evaluated on the 100
+      # episodes of seed 3000
+      train complex-ppo-4m train --world "$worlds/complex.json" --algo ppo "${obs[@]}" --action-bound 1 --steps 4000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245 &
+      ppo=$!
+      train complex-d3qn-4m train --world "$worlds/complex.json" --algo d3qn "${obs[@]}" --steps 4000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      wait $ppo
+      for run in complex-ppo-4m complex-d3qn-4m; do
+        for ckpt in "$out/$run"/checkpoint_u*.ckpt "$out/$run/checkpoint.ckpt"; do
+          "$asl" eval --policy "$ckpt" --world "$worlds/complex.json" --episodes 100 --seed 3000 --json > "$out/eval100_${run}_$(basename "$ckpt" .ckpt).json"
+        done
+      done
+      for y in return collision; do
+        "$figures" curves --out "$out/complex_algos_$y.png" --title "complex.json from scratch: RPPO, PPO, D3QN" --y $y --window 200 \
+          "$out/complex-scratch-4m=RPPO" "$out/complex-ppo-4m=PPO" "$out/complex-d3qn-4m=D3QN"
       done ;;
     transfer-lr)
       # transfer-4m's fine-tuning with half the learning rate, a 2M-step budget, every 122nd
