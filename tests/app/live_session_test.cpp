@@ -74,6 +74,9 @@ void LiveSessionTest::init() {
       std::make_unique<FakePrompts>(&record_, &save_choice_, &open_path_, &save_path_));
   LiveOptions options;
   options.real_time = false;  // as fast as possible: the test takes seconds
+  // unthrottled, a loaded machine can simulate the default 300 s before the test has looked at
+  // a frame; a session that ended then would not advance after a resume
+  options.session.max_time_s = 1e6;
   LivePrompts prompts;
   prompts.show_error = [this](QWidget*, const QString& title, const QString& message) {
     live_errors_ << title + ": " + message;
