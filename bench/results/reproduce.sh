@@ -160,14 +160,14 @@ for stage in "${stages[@]}"; do
       done ;;
     explore)
       # the shipped policy (export) in the three worlds: the hybrid and the policy alone on seed
-      # 1, then the hybrid on seeds 2-10 of unknown.json and 2-5 of complex.json, and the policy
+      # 1, then the hybrid on seeds 2-20 of unknown.json and 2-5 of complex.json, and the policy
       # alone on seeds 2-5 of unknown.json
       policy="$out/rppo_simple_to_complex.ckpt"
       for world in simple complex unknown; do
         "$asl" explore --world "$worlds/$world.json" --policy "$policy" --seconds 300 --seed 1 --out "$out/explore_$world" --json > "$out/explore_$world.json"
         "$asl" explore --guidance none --world "$worlds/$world.json" --policy "$policy" --seconds 300 --seed 1 --out "$out/explore_${world}_alone" --json > "$out/explore_${world}_alone.json"
       done
-      for seed in 2 3 4 5 6 7 8 9 10; do
+      for seed in $(seq 2 20); do
         "$asl" explore --world "$worlds/unknown.json" --policy "$policy" --seconds 300 --seed $seed --out "$out/explore_unknown_s$seed" --json > "$out/explore_unknown_s$seed.json"
       done
       for seed in 2 3 4 5; do
