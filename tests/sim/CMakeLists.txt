@@ -13,6 +13,12 @@ asl_add_test(sensors_test
 target_include_directories(sensors_test PRIVATE "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}")
 # Designated initialisers leave defaulted members out on purpose.
 target_compile_options(sensors_test PRIVATE -Wno-missing-field-initializers)
+# GCC 12 warns that the std::string a designated initialiser leaves defaulted (Shape::mesh_path)
+# "may be used uninitialized" once the Obstacle is inlined into a test: a false positive, the
+# member is default-constructed.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(sensors_test PRIVATE -Wno-maybe-uninitialized)
+endif()
 
 # Physics: the Turtlebot2 URDF, the Bullet builder, the simulator.
 asl_add_test(sim_test
