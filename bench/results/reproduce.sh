@@ -13,8 +13,8 @@
 # (after budget-simple: the same pair with a 1M-step budget, evaluated at updates 250, 500, 740
 # and the end), transfer-lr (transfer-4m's fine-tuning with half the learning rate, 2M
 # steps), algos-complex (PPO and D3QN from scratch on complex.json beside transfer-4m's
-# RPPO, 4M steps) and table2-seeds (Table 2's three on training seeds 1-4) are run only when
-# named.
+# RPPO, 4M steps) and table2-seeds (Table 2's three on training seeds 1-6, ~1.7 hours) are
+# run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -139,8 +139,8 @@ for stage in "${stages[@]}"; do
           "$out/complex-scratch-4m=RPPO" "$out/complex-ppo-4m=PPO" "$out/complex-d3qn-4m=D3QN"
       done ;;
     table2-seeds)
-      # Table 2 on four training seeds: RPPO, PPO and D3QN on simple.json with the Table 2
-      # budget (each its own 512k-step schedule), seeds 1-4, two lanes side by side with one
+      # Table 2 on six training seeds: RPPO, PPO and D3QN on simple.json with the Table 2
+      # budget (each its own 512k-step schedule), seeds 1-6, two lanes side by side with one
       # actor and one learner thread per run; each final checkpoint is evaluated on the 20
       # episodes of seed 1000 (Table 2's) and on the 100 episodes of seed 3000
       lane() {  # lane ALGO-SEED...: trains and evaluates the runs one after the other
@@ -152,9 +152,9 @@ for stage in "${stages[@]}"; do
           "$asl" eval --policy "$out/$run/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 100 --seed 3000 --json > "$out/eval100_$run.json"
         done
       }
-      lane rppo-1 ppo-1 rppo-2 ppo-2 rppo-3 ppo-3 rppo-4 ppo-4 d3qn-4 &
+      lane rppo-1 ppo-1 rppo-2 ppo-2 rppo-3 ppo-3 rppo-4 ppo-4 rppo-5 ppo-5 rppo-6 ppo-6 &
       lane_a=$!
-      lane d3qn-1 d3qn-2 d3qn-3
+      lane d3qn-1 d3qn-2 d3qn-3 d3qn-4 d3qn-5 d3qn-6
       wait $lane_a ;;
     transfer-lr)
       # transfer-4m's fine-tuning with half the learning rate, a 2M-step budget, every 122nd
