@@ -13,7 +13,7 @@
 # (after budget-simple: the same pair with a 1M-step budget, evaluated at updates 250, 500, 740
 # and the end), transfer-lr (transfer-4m's fine-tuning with half the learning rate, 2M
 # steps), algos-complex (PPO and D3QN from scratch on complex.json beside transfer-4m's
-# RPPO, 4M steps) and table2-seeds (Table 2's three on training seeds 1-6, ~1.7 hours) are
+# RPPO, 4M steps) and table2-seeds (Table 2's three on training seeds 1-6, ~2 hours) are
 # run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
@@ -45,6 +45,11 @@ keep_checkpoints() {  # keep_checkpoints RUN UPDATE...: copies the checkpoint wr
       sleep 1
     done
   done
+}
+
+evaluate_twice() {  # evaluate_twice CKPT WORLD NAME: the 20 episodes of seed 1000 and the 100 of seed 3000
+  "$asl" eval --policy "$1" --world "$2" --episodes 20 --json > "$out/eval_$3.json"
+  "$asl" eval --policy "$1" --world "$2" --episodes 100 --seed 3000 --json > "$out/eval100_$3.json"
 }
 
 train() {  # train NAME ARGS...: resumes NAME if it was stopped
@@ -112,9 +117,7 @@ for stage in "${stages[@]}"; do
       wait $ft $snapshot_ft $snapshot_scratch
       for run in complex-ft-4m complex-scratch-4m; do
         for ckpt in "$out/$run"/checkpoint_u*.ckpt "$out/$run/checkpoint.ckpt"; do
-          name=$(basename "$ckpt" .ckpt)
-          "$asl" eval --policy "$ckpt" --world "$worlds/complex.json" --episodes 20 --json > "$out/eval_${run}_$name.json"
-          "$asl" eval --policy "$ckpt" --world "$worlds/complex.json" --episodes 100 --seed 3000 --json > "$out/eval100_${run}_$name.json"
+          evaluate_twice "$ckpt" "$worlds/complex.json" "${run}_$(basename "$ckpt" .ckpt)"
         done
       done
       for y in return collision; do
@@ -146,10 +149,10 @@ for stage in "${stages[@]}"; do
       lane() {  # lane ALGO-SEED...: trains and evaluates the runs one after the other
         local job algo seed run
         for job in "$@"; do
-          algo=${job%-*} seed=${job#*-} run=simple-${job%-*}-s${job#*-}
+          algo=${job%-*} seed=${job#*-}
+          run=simple-$algo-s$seed
           train $run train --world "$worlds/simple.json" --algo $algo "${obs[@]}" --steps $table2_steps --seed $seed --actor-threads 1 --learner-threads 1
-          "$asl" eval --policy "$out/$run/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_$run.json"
-          "$asl" eval --policy "$out/$run/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 100 --seed 3000 --json > "$out/eval100_$run.json"
+          evaluate_twice "$out/$run/checkpoint.ckpt" "$worlds/simple.json" $run
         done
       }
       lane rppo-1 ppo-1 rppo-2 ppo-2 rppo-3 ppo-3 rppo-4 ppo-4 rppo-5 ppo-5 rppo-6 ppo-6 &
