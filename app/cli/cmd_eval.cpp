@@ -67,9 +67,10 @@ int RunEval(Arguments& arguments) {
                            : std::accumulate(noncollision.begin(), noncollision.end(), 0.0) /
                                  static_cast<double>(noncollision.size());
   const double mean_return = evaluated.mean_return;
-  double mean_speed = 0.0;
+  double mean_speed = 0.0, mean_visited_area = 0.0;
   for (const rl::EvaluatedEpisode& r : results) {
     mean_speed += r.mean_v_mps / static_cast<double>(results.size());
+    mean_visited_area += r.visited_area_m2 / static_cast<double>(results.size());
   }
   // the paper reports five random non-collision episodes: pick them with the seed
   std::vector<double> five = noncollision;
@@ -79,12 +80,13 @@ int RunEval(Arguments& arguments) {
 
   if (csv_path) {
     std::ostringstream csv;
-    csv << "episode,return,length,collision,mean_v_mps,mean_abs_omega_radps,collision_step,"
-           "collided_with,collision_bearing_deg\n";
+    csv << "episode,return,length,collision,mean_v_mps,mean_abs_omega_radps,simple_rotations,"
+           "visited_area_m2,collision_step,collided_with,collision_bearing_deg\n";
     for (size_t i = 0; i < results.size(); ++i) {
       const rl::EvaluatedEpisode& r = results[i];
       csv << i << ',' << r.episode_return << ',' << r.length << ',' << (r.collision ? 1 : 0) << ','
-          << r.mean_v_mps << ',' << r.mean_abs_omega_radps << ',';
+          << r.mean_v_mps << ',' << r.mean_abs_omega_radps << ',' << r.simple_rotations << ','
+          << r.visited_area_m2 << ',';
       if (r.collision) {
         // names come from the world file: quote them, doubling any quote
         std::string quoted;
@@ -108,7 +110,10 @@ int RunEval(Arguments& arguments) {
     nlohmann::json episode = {{"return", r.episode_return},
                               {"length", r.length},
                               {"collision", r.collision},
-                              {"mean_speed_mps", r.mean_v_mps}};
+                              {"mean_speed_mps", r.mean_v_mps},
+                              {"mean_abs_omega_radps", r.mean_abs_omega_radps},
+                              {"simple_rotations", r.simple_rotations},
+                              {"visited_area_m2", r.visited_area_m2}};
     if (r.collision) {
       episode["collision_step"] = r.collision_step;
       episode["collided_with"] = r.collided_with;
@@ -141,13 +146,15 @@ int RunEval(Arguments& arguments) {
                {"noncollision_returns", noncollision},
                {"five_noncollision_returns", five},
                {"mean_speed_mps", mean_speed},
+               {"mean_visited_area_m2", mean_visited_area},
                {"collisions_by_what", collisions_by_what}});
   } else {
     std::printf(
         "%lld episodes in %s (%s actions): collision rate %.0f%%, mean return %.2f, "
-        "mean non-collision return %.2f, mean speed %.2f m/s\n",
+        "mean non-collision return %.2f, mean speed %.2f m/s, ground covered %.1f m2 per "
+        "episode\n",
         episodes, world_path.c_str(), stochastic ? "sampled" : "mean", 100.0 * collision_rate,
-        mean_return, mean_noncollision, mean_speed);
+        mean_return, mean_noncollision, mean_speed, mean_visited_area);
     if (!hits.empty()) {
       std::string line = "collisions with:";
       for (size_t i = 0; i < hits.size(); ++i) {

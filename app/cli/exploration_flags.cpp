@@ -1,5 +1,7 @@
 #include "app/cli/exploration_flags.h"
 
+#include <cmath>
+
 #include "rl/exploration_run.h"
 
 namespace asl::cli {
@@ -9,7 +11,10 @@ const char* const kEnvFlagsUsage =
     "  --depth                  RGB-D observations (4 channels) instead of RGB\n"
     "  --state                  add the last (v, omega) to the observation\n"
     "  --camera WxH             policy camera resolution (default 80x60)\n"
-    "  --max-steps N            MAX_T, steps per episode (default 500)\n";
+    "  --max-steps N            MAX_T, steps per episode (default 500)\n"
+    "  --spin-window S          simple rotation: the window of the detector (s, default 10)\n"
+    "  --spin-extent M          simple rotation: the robot stayed within M m (default 1)\n"
+    "  --spin-reward R          r_s, given each time the detector fires (default -0.5)\n";
 
 void ReadEnvFlags(Arguments& arguments, rl::ExplorationEnvOptions& options) {
   if (const auto drive = arguments.Optional("--drive")) {
@@ -37,6 +42,19 @@ void ReadEnvFlags(Arguments& arguments, rl::ExplorationEnvOptions& options) {
     throw InputError("asl " + arguments.command() + ": --max-steps must be in [1, 100000]");
   }
   options.max_steps = static_cast<int>(max_steps);
+  rl::SpinDetectorOptions& spin = options.reward.spin;
+  spin.window_s = arguments.Number("--spin-window", spin.window_s);
+  if (!(spin.window_s > 0.0 && spin.window_s <= 3600.0)) {
+    throw InputError("asl " + arguments.command() + ": --spin-window must be in (0, 3600] s");
+  }
+  spin.max_extent_m = arguments.Number("--spin-extent", spin.max_extent_m);
+  if (!(spin.max_extent_m > 0.0 && spin.max_extent_m <= 1000.0)) {
+    throw InputError("asl " + arguments.command() + ": --spin-extent must be in (0, 1000] m");
+  }
+  options.reward.spin_reward = arguments.Number("--spin-reward", options.reward.spin_reward);
+  if (!std::isfinite(options.reward.spin_reward)) {
+    throw InputError("asl " + arguments.command() + ": --spin-reward must be a finite number");
+  }
 }
 
 }  // namespace asl::cli

@@ -7,6 +7,20 @@
 
 namespace asl::rl {
 
+GroundCoverage::GroundCoverage(double cell_m) : cell_m_(cell_m) {
+  ThrowUnless(cell_m > 0.0, "GroundCoverage: the cell size must be > 0 m");
+}
+
+void GroundCoverage::Add(double x_m, double y_m) {
+  if (!std::isfinite(x_m) || !std::isfinite(y_m)) return;
+  cells_.emplace(static_cast<long long>(std::floor(x_m / cell_m_)),
+                 static_cast<long long>(std::floor(y_m / cell_m_)));
+}
+
+double GroundCoverage::area_m2() const {
+  return static_cast<double>(cells_.size()) * cell_m_ * cell_m_;
+}
+
 EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOptions& options) {
   ThrowUnless(options.episodes >= 1, "EvaluationOptions.episodes: must be >= 1");
   const ObservationSpec spec = env.observation_spec();
@@ -28,6 +42,7 @@ EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOption
     policy.Reset();
     EvaluatedEpisode episode;
     double sum_v = 0.0, sum_omega = 0.0;
+    GroundCoverage coverage;
     for (int t = 0; t < options.max_steps; ++t) {
       const Action action = policy.Act(obs, options.stochastic ? &rng : nullptr);
       const StepResult step = env.Step(action, obs);
@@ -35,6 +50,8 @@ EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOption
       ++episode.length;
       sum_v += step.info.v_mps;
       sum_omega += std::abs(step.info.omega_radps);
+      episode.simple_rotations += step.info.simple_rotation ? 1 : 0;
+      coverage.Add(step.info.x_m, step.info.y_m);
       if (step.collision && !episode.collision) {
         episode.collision = true;
         episode.collided_with = step.info.collided_with;
@@ -45,6 +62,7 @@ EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOption
     }
     episode.mean_v_mps = sum_v / episode.length;
     episode.mean_abs_omega_radps = sum_omega / episode.length;
+    episode.visited_area_m2 = coverage.area_m2();
     result.episodes.push_back(episode);
   }
   const double n = static_cast<double>(result.episodes.size());

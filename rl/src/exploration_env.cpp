@@ -34,6 +34,21 @@ ExplorationEnvOptions Validated(ExplorationEnvOptions options) {
       fail("discrete_actions must be finite");
     }
   }
+  const SpinDetectorOptions& spin = options.reward.spin;
+  if (!(spin.window_s > 0.0) || !(spin.min_turn_rad > 0.0) || !(spin.max_extent_m > 0.0)) {
+    fail("spin_window_s, spin_min_turn_rad and spin_max_extent_m must be > 0");
+  }
+  // a detector that cannot fire would silently drop r_s from eq. (2)
+  double fastest_turn_radps = options.omega_scale_radps;
+  for (const sim::VelocityCommand& command : options.discrete_actions) {
+    fastest_turn_radps = std::max(fastest_turn_radps, std::abs(command.omega_radps));
+  }
+  if (spin.window_s * fastest_turn_radps <= spin.min_turn_rad) {
+    fail("spin_window_s = " + std::to_string(spin.window_s) + " s can never see a turn of " +
+         std::to_string(spin.min_turn_rad) + " rad at the fastest turn rate, " +
+         std::to_string(fastest_turn_radps) + " rad/s; make the window longer than " +
+         std::to_string(spin.min_turn_rad / std::max(fastest_turn_radps, 1e-9)) + " s");
+  }
   // α is the control period, so that Σ α·v is the distance driven
   options.reward.alpha = options.simulator.control_period_s;
   return options;
@@ -110,6 +125,8 @@ StepResult ExplorationEnv::Step(const Action& action, Observation& obs) {
   if (physics.collision) DescribeCollision(physics, pose, result.info);
   result.terminated = physics.collision && options_.end_episode_on_collision;
   result.info.simple_rotation = reward.kind == RewardCase::kSpin;
+  result.info.x_m = pose.x;
+  result.info.y_m = pose.y;
   result.truncated = !result.terminated && steps_in_episode_ >= options_.max_steps;
   counters_.collisions += physics.collision ? 1 : 0;
   counters_.spins += result.info.simple_rotation ? 1 : 0;

@@ -31,6 +31,9 @@ nlohmann::json EnvOptionsToJson(const ExplorationEnvOptions& options) {
       {"max_steps", options.max_steps},
       {"collision_reward", options.reward.collision_reward},
       {"spin_reward", options.reward.spin_reward},
+      {"spin_window_s", options.reward.spin.window_s},
+      {"spin_min_turn_rad", options.reward.spin.min_turn_rad},
+      {"spin_max_extent_m", options.reward.spin.max_extent_m},
       {"odometry_noise",
        {{"translation_per_m", noise.translation_per_m},
         {"translation_per_rad", noise.translation_per_rad},
@@ -61,6 +64,10 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
   options.reward.collision_reward =
       object.Number("collision_reward", options.reward.collision_reward);
   options.reward.spin_reward = object.Number("spin_reward", options.reward.spin_reward);
+  SpinDetectorOptions& spin = options.reward.spin;
+  spin.window_s = object.Number("spin_window_s", spin.window_s);
+  spin.min_turn_rad = object.Number("spin_min_turn_rad", spin.min_turn_rad);
+  spin.max_extent_m = object.Number("spin_max_extent_m", spin.max_extent_m);
   if (object.Has("odometry_noise")) {
     JsonObject noise = object.Object("odometry_noise");
     sim::OdometryNoise& n = options.simulator.odometry_noise;
@@ -75,6 +82,9 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
     object.Fail("camera_width", "the camera needs at least 8 x 8 pixels");
   }
   if (options.max_steps < 1) object.Fail("max_steps", "must be >= 1");
+  if (!(spin.window_s > 0.0)) object.Fail("spin_window_s", "must be > 0 (s; default 10)");
+  if (!(spin.min_turn_rad > 0.0)) object.Fail("spin_min_turn_rad", "must be > 0 (rad; default 2π)");
+  if (!(spin.max_extent_m > 0.0)) object.Fail("spin_max_extent_m", "must be > 0 (m; default 1)");
   return options;
 }
 

@@ -19,12 +19,14 @@ asl_add_test(rl_torch_test
   LIBS asl::rl ${TORCH_LIBRARIES})
 target_include_directories(rl_torch_test PRIVATE ${PROJECT_SOURCE_DIR}/rl/src)
 
-# The exploration task: reward eq. (2), the spin detector, the env over the simulator, run.json.
+# The exploration task: reward eq. (2), the spin detector, the env over the simulator, run.json,
+# the ground an evaluated episode covered.
 asl_add_test(exploration_test
   SOURCES
     exploration_reward_test.cpp
     exploration_env_test.cpp
     exploration_run_test.cpp
+    evaluate_test.cpp
   LIBS asl::rl)
 
 # Reliability: a NaN in a loss stops the update and restores the weights and Adam state; the

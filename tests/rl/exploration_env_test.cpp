@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/error.h"
 #include "sim/robot_model.h"
 #include "sim/world_spec.h"
 
@@ -152,6 +153,36 @@ TEST_F(ExplorationEnvTest, CirclingIsPenalisedAndTheTimeLimitTruncates) {
   // a full turn every 6 s = 30 steps: about 16 firings in 100 s
   EXPECT_GE(spins, 14);
   EXPECT_LE(spins, 17);
+}
+
+TEST_F(ExplorationEnvTest, ASpinWindowTooShortForAFullTurnIsRefused) {
+  // at |ω| ≤ π/3 rad/s a full turn takes 6 s: a 5 s window could never give r_s
+  ExplorationEnvOptions options;
+  options.reward.spin.window_s = 5.0;
+  try {
+    ExplorationEnv env(EmptyRoom({0, 0, 0}), robot_, options);
+    FAIL() << "a detector that can never fire was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("spin_window_s"), std::string::npos) << error.what();
+  }
+}
+
+TEST_F(ExplorationEnvTest, StepsReportTheTruePositionForTheGroundCovered) {
+  ExplorationEnv env(EmptyRoom({1.0, -2.0, 0.0}), robot_, {});
+  Observation obs;
+  obs.Resize(env.observation_spec());
+  env.Reset(3, obs);
+  Action straight;
+  straight.continuous = {1.0f, 0.0f};  // 0.5 m/s straight ahead along +x
+  StepResult result;
+  // first reach full speed (the drive limits acceleration), then time 10 steps
+  for (int i = 0; i < 20; ++i) result = env.Step(straight, obs);
+  const double x0_m = result.info.x_m;
+  EXPECT_GT(x0_m, 1.0);
+  for (int i = 0; i < 10; ++i) result = env.Step(straight, obs);
+  // 10 steps × 0.2 s × 0.5 m/s = 1 m further along +x, ± 2 cm
+  EXPECT_NEAR(result.info.x_m - x0_m, 1.0, 0.02);
+  EXPECT_NEAR(result.info.y_m, -2.0, 0.02);
 }
 
 TEST_F(ExplorationEnvTest, TheSameSeedGivesTheSameEpisode) {

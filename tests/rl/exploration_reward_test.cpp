@@ -49,6 +49,49 @@ TEST(SpinDetectorTest, NeverFiresOnAStraightRunOrAGentleCurve) {
   EXPECT_EQ(CountFirings(slow_turn, 0.1, 0.5, 2000), 0);
 }
 
+// Drives a closed patrol of a `side_m` square at 0.5 m/s, turning left on the spot-ish
+// (v = 0.1, ω = π/3) at each corner: what a robot following the walls of a room does.
+int CountSquarePatrolFirings(SpinDetector& detector, double side_m, int laps) {
+  double x = 0.0, y = 0.0, theta = 0.0, time_s = 0.0;
+  int firings = 0;
+  const auto drive = [&](double v_mps, double omega_radps, int steps) {
+    for (int i = 0; i < steps; ++i) {
+      firings += detector.Update(time_s, x, y, theta) ? 1 : 0;
+      x += v_mps * std::cos(theta) * kControlPeriod_s;
+      y += v_mps * std::sin(theta) * kControlPeriod_s;
+      theta = std::remainder(theta + omega_radps * kControlPeriod_s, 2.0 * M_PI);
+      time_s += kControlPeriod_s;
+    }
+  };
+  for (int corner = 0; corner < 4 * laps; ++corner) {
+    drive(0.5, 0.0, static_cast<int>(side_m / (0.5 * kControlPeriod_s)));
+    drive(0.1, M_PI / 3.0, 7);  // 7 × 0.2 s × π/3 ≈ 84°: about a right angle
+  }
+  return firings;
+}
+
+TEST(SpinDetectorTest, AWiderDetectorCatchesTheLoopsThatTheDefaultLetsThrough) {
+  // The loop PPO policies settle into on simple.json: 0.5 m/s at ω ≈ 0.43 rad/s, radius
+  // 1.16 m, a full turn every 14.6 s. The default (10 s, 1 m) cannot see it.
+  SpinDetector default_detector;
+  EXPECT_EQ(CountFirings(default_detector, 0.5, 0.43, 2000), 0);
+  const SpinDetectorOptions wide{.window_s = 30.0, .max_extent_m = 4.0};
+  SpinDetector wide_detector(wide);
+  // 400 s: 27 full turns, caught once per turn (each needs a fresh 2π after a firing)
+  const int firings = CountFirings(wide_detector, 0.5, 0.43, 2000);
+  EXPECT_GE(firings, 24);
+  EXPECT_LE(firings, 28);
+  // ... and still never a straight run, nor a patrol of a 6 m square (a room's walls)
+  SpinDetector straight(wide);
+  EXPECT_EQ(CountFirings(straight, 0.5, 0.0, 2000), 0);
+  SpinDetector patrol(wide);
+  EXPECT_EQ(CountSquarePatrolFirings(patrol, 6.0, 5), 0);
+  // the patrol turns a full 2π per lap: only its size keeps it from counting, so a small
+  // square patrol (1.5 m) is caught
+  SpinDetector small_patrol(wide);
+  EXPECT_GE(CountSquarePatrolFirings(small_patrol, 1.5, 5), 3);
+}
+
 TEST(SpinDetectorTest, ResetForgetsTheHistory) {
   SpinDetector detector;
   EXPECT_EQ(CountFirings(detector, 0.0, M_PI / 3.0, 25), 0);  // 5 s: not yet a full turn

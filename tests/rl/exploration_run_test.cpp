@@ -34,6 +34,7 @@ ExplorationRun NonDefaultRun() {
   run.env.max_steps = 321;
   run.env.reward.collision_reward = -7.0;
   run.env.reward.spin_reward = -0.25;
+  run.env.reward.spin = {.window_s = 30.0, .min_turn_rad = 7.0, .max_extent_m = 4.0};
   run.env.simulator.odometry_noise = {0.05, 0.01, 0.07, 0.04};
   run.trainer.seed = 99;
   run.trainer.num_envs = 3;
@@ -56,6 +57,8 @@ TEST(ExplorationRunTest, RunJsonRoundTripsEverythingAResumeNeeds) {
   EXPECT_TRUE(loaded.env.use_depth);
   EXPECT_EQ(loaded.env.max_steps, 321);
   EXPECT_DOUBLE_EQ(loaded.env.simulator.odometry_noise.rotation_per_rad, 0.07);
+  EXPECT_DOUBLE_EQ(loaded.env.reward.spin.window_s, 30.0);
+  EXPECT_DOUBLE_EQ(loaded.env.reward.spin.max_extent_m, 4.0);
   EXPECT_EQ(loaded.trainer.seed, 99u);
   EXPECT_EQ(loaded.trainer.network.algo, Algo::kConv);
 }
@@ -75,6 +78,39 @@ TEST(ExplorationRunTest, UnknownEnvKeyIsAnErrorNamingFileAndKey) {
     const std::string message = error.what();
     EXPECT_NE(message.find("run.json"), std::string::npos) << message;
     EXPECT_NE(message.find("camera_fov"), std::string::npos) << message;
+  }
+}
+
+TEST(ExplorationRunTest, ARunJsonWithoutTheSpinDetectorKeysGetsTheDefaults) {
+  // run folders written before the detector was configurable keep their meaning
+  const std::filesystem::path dir = FreshDir("old_env");
+  nlohmann::json json = {{"version", 1},
+                         {"world", "w.json"},
+                         {"env", EnvOptionsToJson(ExplorationEnvOptions{})},
+                         {"trainer", ToJson(TrainerOptions{})}};
+  for (const char* key : {"spin_window_s", "spin_min_turn_rad", "spin_max_extent_m"}) {
+    ASSERT_EQ(json["env"].erase(key), 1u) << key;
+  }
+  WriteFileAtomically(dir / ExplorationRun::kFileName, json.dump());
+  const ExplorationRun loaded = LoadExplorationRun(dir);
+  EXPECT_DOUBLE_EQ(loaded.env.reward.spin.window_s, SpinDetectorOptions{}.window_s);
+  EXPECT_DOUBLE_EQ(loaded.env.reward.spin.max_extent_m, SpinDetectorOptions{}.max_extent_m);
+}
+
+TEST(ExplorationRunTest, ANonPositiveSpinExtentIsAnErrorNamingTheKey) {
+  const std::filesystem::path dir = FreshDir("bad_spin");
+  nlohmann::json json = {{"version", 1},
+                         {"world", "w.json"},
+                         {"env", EnvOptionsToJson(ExplorationEnvOptions{})},
+                         {"trainer", ToJson(TrainerOptions{})}};
+  json["env"]["spin_max_extent_m"] = 0.0;
+  WriteFileAtomically(dir / ExplorationRun::kFileName, json.dump());
+  try {
+    LoadExplorationRun(dir);
+    FAIL() << "spin_max_extent_m = 0 was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("spin_max_extent_m"), std::string::npos)
+        << error.what();
   }
 }
 

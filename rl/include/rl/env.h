@@ -74,6 +74,10 @@ struct StepInfo {
   double v_mps = 0.0;            ///< forward velocity command actually applied, m/s
   double omega_radps = 0.0;      ///< yaw-rate command actually applied, rad/s
   bool simple_rotation = false;  ///< the step was a "simple rotation" (r_s was given)
+  /// The robot's true position after the step (m, world frame), for reports of where it went
+  /// (EvaluatedEpisode::visited_area_m2). NaN when the env has no position.
+  double x_m = std::numeric_limits<double>::quiet_NaN();
+  double y_m = std::numeric_limits<double>::quiet_NaN();
   /// On a collision: what the robot hit, for reports (e.g. "column 2 (moving)"; empty when the
   /// env does not say).
   std::string collided_with;

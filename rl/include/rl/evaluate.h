@@ -2,7 +2,9 @@
 
 #include <cstdint>
 #include <limits>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rl/env.h"
@@ -21,12 +23,34 @@ struct EvaluationOptions {
 };
 
 /// One evaluated episode.
+/// The side of the squares EvaluatedEpisode::visited_area_m2 counts (m): about the robot's
+/// diameter (0.35 m), rounded up.
+inline constexpr double kVisitCell_m = 0.5;
+
+/// The ground a robot covered: the squares of side `cell_m` its centre passed through. Counts
+/// each square once, however often it was revisited.
+class GroundCoverage {
+ public:
+  explicit GroundCoverage(double cell_m = kVisitCell_m);
+  /// Adds one position (m); non-finite positions are ignored.
+  void Add(double x_m, double y_m);
+  double area_m2() const;
+
+ private:
+  double cell_m_;
+  std::set<std::pair<long long, long long>> cells_;
+};
+
 struct EvaluatedEpisode {
   double episode_return = 0.0;  ///< undiscounted
   int length = 0;               ///< steps
   bool collision = false;
   double mean_v_mps = 0.0;
   double mean_abs_omega_radps = 0.0;
+  int simple_rotations = 0;  ///< steps that got r_s (the spin detector fired)
+  /// How much ground the episode covered (GroundCoverage, m²). A robot circling on a 2 m loop
+  /// covers a few m²; one that crosses a room covers tens. 0 when the env reports no position.
+  double visited_area_m2 = 0.0;
   /// The first collision, when there was one: what was hit and where on the robot (StepInfo's
   /// collided_with and collision_bearing_deg), and in which step.
   std::string collided_with;
