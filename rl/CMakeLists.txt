@@ -16,6 +16,7 @@ set(ASL_RL_SOURCES
   src/training_run.cpp
   src/policy.cpp
   src/evaluate.cpp
+  src/ground_coverage.cpp
   src/synthetic_env.cpp
   src/runtime.cpp
 )

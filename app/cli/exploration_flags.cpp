@@ -14,7 +14,10 @@ const char* const kEnvFlagsUsage =
     "  --max-steps N            MAX_T, steps per episode (default 500)\n"
     "  --spin-window S          simple rotation: the window of the detector (s, default 10)\n"
     "  --spin-extent M          simple rotation: the robot stayed within M m (default 1)\n"
-    "  --spin-reward R          r_s, given each time the detector fires (default -0.5)\n";
+    "  --spin-reward R          r_s, given each time the detector fires (default -0.5)\n"
+    "  --new-ground-reward B    training shaping beyond eq. (2): B per step that enters a\n"
+    "                           0.5 m square not visited in the episode (default 0: off;\n"
+    "                           returns in episodes.csv and asl eval leave it out)\n";
 
 void ReadEnvFlags(Arguments& arguments, rl::ExplorationEnvOptions& options) {
   if (const auto drive = arguments.Optional("--drive")) {
@@ -54,6 +57,12 @@ void ReadEnvFlags(Arguments& arguments, rl::ExplorationEnvOptions& options) {
   options.reward.spin_reward = arguments.Number("--spin-reward", options.reward.spin_reward);
   if (!std::isfinite(options.reward.spin_reward)) {
     throw InputError("asl " + arguments.command() + ": --spin-reward must be a finite number");
+  }
+  options.reward.new_ground_reward =
+      arguments.Number("--new-ground-reward", options.reward.new_ground_reward);
+  if (!std::isfinite(options.reward.new_ground_reward)) {
+    throw InputError("asl " + arguments.command() +
+                     ": --new-ground-reward must be a finite number (e.g. 0.05)");
   }
 }
 

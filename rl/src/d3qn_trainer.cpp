@@ -132,7 +132,8 @@ struct D3qnTrainer::Impl {
   void StepSlot(Slot& slot) {
     slot.result = slot.env->Step(slot.action, slot.obs);
     ASL_DEMAND(slot.obs.image.size() == static_cast<size_t>(frame_size));
-    slot.episode_return += slot.result.reward;
+    // the task's return, without training shaping (StepInfo::shaping_reward)
+    slot.episode_return += slot.result.reward - slot.result.info.shaping_reward;
     slot.length += 1;
     slot.sum_v += slot.result.info.v_mps;
     slot.sum_abs_omega += std::abs(slot.result.info.omega_radps);

@@ -7,20 +7,6 @@
 
 namespace asl::rl {
 
-GroundCoverage::GroundCoverage(double cell_m) : cell_m_(cell_m) {
-  ThrowUnless(cell_m > 0.0, "GroundCoverage: the cell size must be > 0 m");
-}
-
-void GroundCoverage::Add(double x_m, double y_m) {
-  if (!std::isfinite(x_m) || !std::isfinite(y_m)) return;
-  cells_.emplace(static_cast<long long>(std::floor(x_m / cell_m_)),
-                 static_cast<long long>(std::floor(y_m / cell_m_)));
-}
-
-double GroundCoverage::area_m2() const {
-  return static_cast<double>(cells_.size()) * cell_m_ * cell_m_;
-}
-
 EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOptions& options) {
   ThrowUnless(options.episodes >= 1, "EvaluationOptions.episodes: must be >= 1");
   const ObservationSpec spec = env.observation_spec();
@@ -46,7 +32,8 @@ EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOption
     for (int t = 0; t < options.max_steps; ++t) {
       const Action action = policy.Act(obs, options.stochastic ? &rng : nullptr);
       const StepResult step = env.Step(action, obs);
-      episode.episode_return += step.reward;
+      // the task's own return: training shaping is not part of what a policy is scored on
+      episode.episode_return += step.reward - step.info.shaping_reward;
       ++episode.length;
       sum_v += step.info.v_mps;
       sum_omega += std::abs(step.info.omega_radps);

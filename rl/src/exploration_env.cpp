@@ -49,6 +49,10 @@ ExplorationEnvOptions Validated(ExplorationEnvOptions options) {
          std::to_string(fastest_turn_radps) + " rad/s; make the window longer than " +
          std::to_string(spin.min_turn_rad / std::max(fastest_turn_radps, 1e-9)) + " s");
   }
+  if (!std::isfinite(options.reward.new_ground_reward) ||
+      !(options.reward.new_ground_cell_m > 0.0)) {
+    fail("new_ground_reward must be finite and new_ground_cell_m > 0");
+  }
   // α is the control period, so that Σ α·v is the distance driven
   options.reward.alpha = options.simulator.control_period_s;
   return options;
@@ -58,7 +62,9 @@ ExplorationEnvOptions Validated(ExplorationEnvOptions options) {
 
 ExplorationEnv::ExplorationEnv(const sim::WorldSpec& world, const sim::RobotModel& robot,
                                const ExplorationEnvOptions& options)
-    : options_(Validated(options)), spin_detector_(options_.reward.spin) {
+    : options_(Validated(options)),
+      spin_detector_(options_.reward.spin),
+      ground_(options_.reward.new_ground_cell_m) {
   simulator_ = std::make_unique<sim::Simulator>(world, robot, options_.simulator);
   scene_ = std::make_unique<sim::RenderScene>(world);
   camera_ = std::make_unique<sim::KinectCamera>(robot, options_.camera);
@@ -95,6 +101,8 @@ void ExplorationEnv::Reset(uint64_t seed, Observation& obs) {
   spin_detector_.Reset();
   const sim::Pose2 pose = simulator_->robot_pose();
   spin_detector_.Update(0.0, pose.x, pose.y, pose.theta);
+  ground_.Clear();
+  ground_.Add(pose.x, pose.y);
   steps_in_episode_ = 0;
   ++counters_.episodes;
   Observe({0.0, 0.0}, obs);
@@ -121,6 +129,12 @@ StepResult ExplorationEnv::Step(const Action& action, Observation& obs) {
   const StepReward reward = ComputeReward(options_.reward, command.v_mps, command.omega_radps,
                                           physics.collision, spinning);
   result.reward = reward.reward;
+  // the optional shaping: new ground pays (a collision step keeps its r_c alone)
+  if (ground_.Add(pose.x, pose.y) && !physics.collision &&
+      options_.reward.new_ground_reward != 0.0) {
+    result.reward += options_.reward.new_ground_reward;
+    result.info.shaping_reward = options_.reward.new_ground_reward;
+  }
   result.collision = physics.collision;
   if (physics.collision) DescribeCollision(physics, pose, result.info);
   result.terminated = physics.collision && options_.end_episode_on_collision;

@@ -34,6 +34,8 @@ nlohmann::json EnvOptionsToJson(const ExplorationEnvOptions& options) {
       {"spin_window_s", options.reward.spin.window_s},
       {"spin_min_turn_rad", options.reward.spin.min_turn_rad},
       {"spin_max_extent_m", options.reward.spin.max_extent_m},
+      {"new_ground_reward", options.reward.new_ground_reward},
+      {"new_ground_cell_m", options.reward.new_ground_cell_m},
       {"odometry_noise",
        {{"translation_per_m", noise.translation_per_m},
         {"translation_per_rad", noise.translation_per_rad},
@@ -68,6 +70,10 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
   spin.window_s = object.Number("spin_window_s", spin.window_s);
   spin.min_turn_rad = object.Number("spin_min_turn_rad", spin.min_turn_rad);
   spin.max_extent_m = object.Number("spin_max_extent_m", spin.max_extent_m);
+  options.reward.new_ground_reward =
+      object.Number("new_ground_reward", options.reward.new_ground_reward);
+  options.reward.new_ground_cell_m =
+      object.Number("new_ground_cell_m", options.reward.new_ground_cell_m);
   if (object.Has("odometry_noise")) {
     JsonObject noise = object.Object("odometry_noise");
     sim::OdometryNoise& n = options.simulator.odometry_noise;
@@ -85,6 +91,9 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
   if (!(spin.window_s > 0.0)) object.Fail("spin_window_s", "must be > 0 (s; default 10)");
   if (!(spin.min_turn_rad > 0.0)) object.Fail("spin_min_turn_rad", "must be > 0 (rad; default 2π)");
   if (!(spin.max_extent_m > 0.0)) object.Fail("spin_max_extent_m", "must be > 0 (m; default 1)");
+  if (!(options.reward.new_ground_cell_m > 0.0)) {
+    object.Fail("new_ground_cell_m", "must be > 0 (m; default 0.5)");
+  }
   return options;
 }
 

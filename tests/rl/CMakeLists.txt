@@ -26,7 +26,7 @@ asl_add_test(exploration_test
     exploration_reward_test.cpp
     exploration_env_test.cpp
     exploration_run_test.cpp
-    evaluate_test.cpp
+    ground_coverage_test.cpp
   LIBS asl::rl)
 
 # Reliability: a NaN in a loss stops the update and restores the weights and Adam state; the

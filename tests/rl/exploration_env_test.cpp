@@ -185,6 +185,48 @@ TEST_F(ExplorationEnvTest, StepsReportTheTruePositionForTheGroundCovered) {
   EXPECT_NEAR(result.info.y_m, -2.0, 0.02);
 }
 
+TEST_F(ExplorationEnvTest, NewGroundShapingPaysForNewSquaresOnlyAndSaysHowMuch) {
+  ExplorationEnvOptions options;
+  options.reward.new_ground_reward = 0.1;
+  ExplorationEnv env(EmptyRoom({0.25, 0.25, 0.0}), robot_, options);  // a square's centre
+  Observation obs;
+  obs.Resize(env.observation_spec());
+  env.Reset(1, obs);
+  const RewardOptions eq2;  // the paper's reward, for the unshaped part
+  Action straight;
+  straight.continuous = {1.0f, 0.0f};
+  int paid = 0;
+  StepResult result;
+  for (int i = 0; i < 40; ++i) {
+    result = env.Step(straight, obs);
+    ASSERT_FALSE(result.collision);
+    if (result.info.shaping_reward != 0.0) {
+      EXPECT_DOUBLE_EQ(result.info.shaping_reward, 0.1);
+      ++paid;
+    }
+    // what is left is eq. (2)'s α·v·cos ω
+    EXPECT_NEAR(result.reward - result.info.shaping_reward,
+                0.2 * result.info.v_mps * std::cos(result.info.omega_radps), 1e-12);
+  }
+  // along y = 0.25 from x = 0.25 the robot enters a new 0.5 m square every 0.5 m driven
+  const double driven_m = result.info.x_m - 0.25;
+  EXPECT_EQ(paid, static_cast<int>(std::floor((0.25 + driven_m) / 0.5)));
+  EXPECT_GE(paid, 6);
+  // circling on the spot (radius 0.1 m) stays in the squares it has already paid for
+  Action circle;
+  circle.continuous = {-1.0f, 1.0f};
+  int paid_circling = 0;
+  for (int i = 0; i < 100; ++i) {
+    paid_circling += env.Step(circle, obs).info.shaping_reward != 0.0 ? 1 : 0;
+  }
+  EXPECT_LE(paid_circling, 3);
+  // a new episode starts a new count: the same squares pay again
+  env.Reset(1, obs);
+  int paid_again = 0;
+  for (int i = 0; i < 10; ++i) paid_again += env.Step(straight, obs).info.shaping_reward != 0.0;
+  EXPECT_GE(paid_again, 1);
+}
+
 TEST_F(ExplorationEnvTest, TheSameSeedGivesTheSameEpisode) {
   sim::WorldSpec world = EmptyRoom({0, 0, 0});
   world.robot_start.pose.reset();

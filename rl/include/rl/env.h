@@ -74,6 +74,9 @@ struct StepInfo {
   double v_mps = 0.0;            ///< forward velocity command actually applied, m/s
   double omega_radps = 0.0;      ///< yaw-rate command actually applied, rad/s
   bool simple_rotation = false;  ///< the step was a "simple rotation" (r_s was given)
+  /// The part of StepResult::reward that is training shaping rather than the task's reward;
+  /// episode returns (training statistics, evaluation) are summed without it.
+  double shaping_reward = 0.0;
   /// The robot's true position after the step (m, world frame), for reports of where it went
   /// (EvaluatedEpisode::visited_area_m2). NaN when the env has no position.
   double x_m = std::numeric_limits<double>::quiet_NaN();

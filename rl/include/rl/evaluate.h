@@ -2,12 +2,11 @@
 
 #include <cstdint>
 #include <limits>
-#include <set>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "rl/env.h"
+#include "rl/ground_coverage.h"
 #include "rl/policy.h"
 
 /// @file
@@ -23,24 +22,6 @@ struct EvaluationOptions {
 };
 
 /// One evaluated episode.
-/// The side of the squares EvaluatedEpisode::visited_area_m2 counts (m): about the robot's
-/// diameter (0.35 m), rounded up.
-inline constexpr double kVisitCell_m = 0.5;
-
-/// The ground a robot covered: the squares of side `cell_m` its centre passed through. Counts
-/// each square once, however often it was revisited.
-class GroundCoverage {
- public:
-  explicit GroundCoverage(double cell_m = kVisitCell_m);
-  /// Adds one position (m); non-finite positions are ignored.
-  void Add(double x_m, double y_m);
-  double area_m2() const;
-
- private:
-  double cell_m_;
-  std::set<std::pair<long long, long long>> cells_;
-};
-
 struct EvaluatedEpisode {
   double episode_return = 0.0;  ///< undiscounted
   int length = 0;               ///< steps

@@ -5,6 +5,7 @@
 
 #include "rl/env.h"
 #include "rl/exploration_reward.h"
+#include "rl/ground_coverage.h"
 #include "sim/camera.h"
 #include "sim/robot_model.h"
 #include "sim/simulator.h"
@@ -86,6 +87,7 @@ class ExplorationEnv final : public Env {
   std::unique_ptr<sim::KinectCamera> camera_;
   const sim::RgbdImage* last_image_ = nullptr;
   SpinDetector spin_detector_;
+  GroundCoverage ground_;  ///< this episode's squares, for reward.new_ground_reward
   int steps_in_episode_ = 0;
   ExplorationEnvCounters counters_;
 };

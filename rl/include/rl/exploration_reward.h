@@ -56,6 +56,13 @@ struct RewardOptions {
   double spin_reward = -0.5;        ///< r_s, given on each step the spin detector fires
   double alpha = 0.2;  ///< α (s): the control period, so Σ α·v is the distance driven (m)
   SpinDetectorOptions spin;
+  /// Optional training shaping, not part of eq. (2) (0: the paper's reward). Paid on each step
+  /// that takes the robot's centre into a square of side `new_ground_cell_m` it has not been
+  /// in during the episode, so that covering ground pays and driving a loop does not. The
+  /// trainers learn from it; episode returns in episodes.csv and `asl eval` leave it out
+  /// (StepInfo::shaping_reward), so shaped and unshaped runs are scored alike.
+  double new_ground_reward = 0.0;
+  double new_ground_cell_m = 0.5;  ///< (m) about the robot's diameter
 };
 
 /// Which case of eq. (2) a step fell into.

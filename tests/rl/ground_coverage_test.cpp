@@ -1,4 +1,4 @@
-#include "rl/evaluate.h"
+#include "rl/ground_coverage.h"
 
 #include <cmath>
 #include <limits>
@@ -37,9 +37,12 @@ TEST(GroundCoverageTest, UnknownPositionsAreIgnored) {
   GroundCoverage coverage;
   coverage.Add(std::numeric_limits<double>::quiet_NaN(), 1.0);
   EXPECT_EQ(coverage.area_m2(), 0.0);
-  coverage.Add(-0.1, -0.1);  // the cell left of and below the origin, not the origin's
-  coverage.Add(0.1, 0.1);
+  EXPECT_TRUE(coverage.Add(-0.1, -0.1));  // the square left of and below the origin
+  EXPECT_TRUE(coverage.Add(0.1, 0.1));    // the origin's
+  EXPECT_FALSE(coverage.Add(0.4, 0.2));   // the origin's again
   EXPECT_DOUBLE_EQ(coverage.area_m2(), 0.5);
+  coverage.Clear();
+  EXPECT_EQ(coverage.area_m2(), 0.0);
 }
 
 }  // namespace
