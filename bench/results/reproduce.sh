@@ -13,8 +13,10 @@
 # (after budget-simple: the same pair with a 1M-step budget, evaluated at updates 250, 500, 740
 # and the end), transfer-lr (transfer-4m's fine-tuning with half the learning rate, 2M
 # steps), algos-complex (PPO and D3QN from scratch on complex.json beside transfer-4m's
-# RPPO, 4M steps) and table2-seeds (Table 2's three on training seeds 1-6, ~2 hours) are
-# run only when named.
+# RPPO, 4M steps), table2-seeds (Table 2's three on training seeds 1-6, ~2 hours),
+# table2-loops (the same with a simple-rotation detector that also catches wide loops, RPPO
+# and PPO on seeds 1-6 and D3QN on seed 1, ~70 minutes) and circling (other one-seed attempts
+# to stop the PPO policies circling, ~35 minutes) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -47,9 +49,27 @@ keep_checkpoints() {  # keep_checkpoints RUN UPDATE...: copies the checkpoint wr
   done
 }
 
-evaluate_twice() {  # evaluate_twice CKPT WORLD NAME: the 20 episodes of seed 1000 and the 100 of seed 3000
-  "$asl" eval --policy "$1" --world "$2" --episodes 20 --json > "$out/eval_$3.json"
-  "$asl" eval --policy "$1" --world "$2" --episodes 100 --seed 3000 --json > "$out/eval100_$3.json"
+evaluate_twice() {  # evaluate_twice CKPT WORLD NAME [EVAL_FLAG...]: the 20 episodes of seed 1000 and the 100 of seed 3000
+  # (written to a .tmp file first, so that a stopped evaluation leaves no truncated result)
+  local ckpt=$1 world=$2 name=$3
+  shift 3
+  "$asl" eval --policy "$ckpt" --world "$world" "$@" --episodes 20 --json > "$out/eval_$name.json.tmp"
+  mv "$out/eval_$name.json.tmp" "$out/eval_$name.json"
+  "$asl" eval --policy "$ckpt" --world "$world" "$@" --episodes 100 --seed 3000 --json > "$out/eval100_$name.json.tmp"
+  mv "$out/eval100_$name.json.tmp" "$out/eval100_$name.json"
+}
+
+table2_lane() {  # table2_lane PREFIX "TRAIN_FLAGS" "EVAL_FLAGS" ALGO-SEED...: Table 2 runs, one after the other
+  local prefix=$1 flags=$2 eval_flags=$3 job algo seed run
+  shift 3
+  for job in "$@"; do
+    algo=${job%-*} seed=${job#*-}
+    run=$prefix-$algo-s$seed
+    # shellcheck disable=SC2086  # the flags are words
+    train $run train --world "$worlds/simple.json" --algo $algo "${obs[@]}" $flags --steps $table2_steps --seed $seed --actor-threads 1 --learner-threads 1
+    # shellcheck disable=SC2086
+    evaluate_twice "$out/$run/checkpoint.ckpt" "$worlds/simple.json" $run $eval_flags
+  done
 }
 
 train() {  # train NAME ARGS...: resumes NAME if it was stopped
@@ -141,23 +161,41 @@ for stage in "${stages[@]}"; do
         "$figures" curves --out "$out/complex_algos_$y.png" --title "complex.json from scratch: RPPO, PPO, D3QN" --y $y --window 200 \
           "$out/complex-scratch-4m=RPPO" "$out/complex-ppo-4m=PPO" "$out/complex-d3qn-4m=D3QN"
       done ;;
+    table2-loops)
+      # Table 2's runs trained with a simple-rotation detector that also catches the loops
+      # the default lets through (30 s window, 4 m extent, r_s -0.5), evaluated on eq. (2)
+      # with the default detector, as every Table 2 row: RPPO and PPO on seeds 1-6, then
+      # D3QN on seed 1 (~70 minutes on 2 cores)
+      loops_train="--spin-window 30 --spin-extent 4 --spin-reward -0.5"
+      loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
+      table2_lane loops "$loops_train" "$loops_eval" rppo-1 rppo-2 rppo-3 rppo-4 rppo-5 rppo-6 d3qn-1 &
+      lane_a=$!
+      table2_lane loops "$loops_train" "$loops_eval" ppo-1 ppo-2 ppo-3 ppo-4 ppo-5 ppo-6
+      wait $lane_a ;;
+    circling)
+      # the one-seed attempts at the Table 2 budget to make PPO and RPPO stop circling, each
+      # evaluated on eq. (2) with the default detector (~35 minutes on 2 cores; the wide
+      # detector with r_s -0.5 is table2-loops' seed 1): the wide detector with r_s -2; a
+      # smaller initial action noise (log-std -1.0 and -1.6 instead of -0.5); new-ground
+      # shaping of 0.1 per new 0.5 m square, for RPPO and PPO
+      loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
+      configs="$root/bench/results/configs"
+      table2_lane loops-r2 "--spin-window 30 --spin-extent 4 --spin-reward -2" "$loops_eval" rppo-1 &
+      lane_a=$!
+      table2_lane logstd1.0 "--config $configs/initial_log_std_minus1.0.json" "$loops_eval" rppo-1
+      wait $lane_a
+      table2_lane logstd1.6 "--config $configs/initial_log_std_minus1.6.json" "$loops_eval" rppo-1 &
+      lane_a=$!
+      table2_lane ground0.1 "--new-ground-reward 0.1" "$loops_eval" rppo-1 ppo-1
+      wait $lane_a ;;
     table2-seeds)
       # Table 2 on six training seeds: RPPO, PPO and D3QN on simple.json with the Table 2
       # budget (each its own 512k-step schedule), seeds 1-6, two lanes side by side with one
       # actor and one learner thread per run; each final checkpoint is evaluated on the 20
       # episodes of seed 1000 (Table 2's) and on the 100 episodes of seed 3000
-      lane() {  # lane ALGO-SEED...: trains and evaluates the runs one after the other
-        local job algo seed run
-        for job in "$@"; do
-          algo=${job%-*} seed=${job#*-}
-          run=simple-$algo-s$seed
-          train $run train --world "$worlds/simple.json" --algo $algo "${obs[@]}" --steps $table2_steps --seed $seed --actor-threads 1 --learner-threads 1
-          evaluate_twice "$out/$run/checkpoint.ckpt" "$worlds/simple.json" $run
-        done
-      }
-      lane rppo-1 ppo-1 rppo-2 ppo-2 rppo-3 ppo-3 rppo-4 ppo-4 rppo-5 ppo-5 rppo-6 ppo-6 &
+      table2_lane simple "" "" rppo-1 ppo-1 rppo-2 ppo-2 rppo-3 ppo-3 rppo-4 ppo-4 rppo-5 ppo-5 rppo-6 ppo-6 &
       lane_a=$!
-      lane d3qn-1 d3qn-2 d3qn-3 d3qn-4 d3qn-5 d3qn-6
+      table2_lane simple "" "" d3qn-1 d3qn-2 d3qn-3 d3qn-4 d3qn-5 d3qn-6
       wait $lane_a ;;
     transfer-lr)
       # transfer-4m's fine-tuning with half the learning rate, a 2M-step budget, every 122nd
