@@ -178,6 +178,10 @@ for stage in "${stages[@]}"; do
       # detector with r_s -0.5 is table2-loops' seed 1): the wide detector with r_s -2; a
       # smaller initial action noise (log-std -1.0 and -1.6 instead of -0.5); new-ground
       # shaping of 0.1 per new 0.5 m square, for RPPO and PPO
+      # first (after table2-seeds) one 100 s episode of each seed-1 policy, for the figures
+      for algo in rppo ppo d3qn; do
+        "$asl" explore --guidance none --world "$worlds/simple.json" --policy "$out/simple-$algo-s1/checkpoint.ckpt" --seconds 100 --patience 1000 --seed 5 --out "$out/circling-$algo" --json > "$out/circling-$algo.json"
+      done
       loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
       configs="$root/bench/results/configs"
       table2_lane loops-r2 "--spin-window 30 --spin-extent 4 --spin-reward -2" "$loops_eval" rppo-1 &
