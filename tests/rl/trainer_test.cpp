@@ -126,6 +126,30 @@ TEST(TrainerTest, LearnsTheBrightTargetTask) {
       EvaluatePolicy(*policy, env, {.episodes = 5, .stochastic = true, .seed = 4});
   EXPECT_EQ(noisy1.mean_return, noisy2.mean_return);
   EXPECT_LT(noisy1.mean_return, eval.mean_return);
+
+  // training shaping (StepInfo::shaping_reward) is not part of an evaluated return
+  class ShapedEnv final : public Env {
+   public:
+    explicit ShapedEnv(Env& inner) : inner_(inner) {}
+    ObservationSpec observation_spec() const override { return inner_.observation_spec(); }
+    void Reset(uint64_t seed, Observation& o) override { inner_.Reset(seed, o); }
+    StepResult Step(const Action& action, Observation& o) override {
+      StepResult result = inner_.Step(action, o);
+      result.reward += 0.75;
+      result.info.shaping_reward = 0.75;
+      return result;
+    }
+
+   private:
+    Env& inner_;
+  };
+  ShapedEnv shaped(env);
+  const EvaluationResult shaped_eval =
+      EvaluatePolicy(*policy, shaped, {.episodes = 20, .stochastic = false, .seed = 3});
+  ASSERT_EQ(shaped_eval.episodes.size(), eval.episodes.size());
+  for (size_t i = 0; i < eval.episodes.size(); ++i) {
+    EXPECT_NEAR(shaped_eval.episodes[i].episode_return, eval.episodes[i].episode_return, 1e-9);
+  }
 }
 
 TEST(TrainerTest, ReportsEveryGradientStepBeforeItsUpdate) {
