@@ -19,6 +19,27 @@ std::filesystem::path FreshDir(const std::string& name) {
   return dir;
 }
 
+// A run.json of default options, to be spoiled by a test.
+nlohmann::json DefaultRunJson() {
+  return {{"version", 1},
+          {"world", "w.json"},
+          {"env", EnvOptionsToJson(ExplorationEnvOptions{})},
+          {"trainer", ToJson(TrainerOptions{})}};
+}
+
+// Writes `json` as a run folder's run.json and loads it: the InputError's message, or "" when
+// it loaded.
+std::string LoadError(const nlohmann::json& json, const std::string& dir_name) {
+  const std::filesystem::path dir = FreshDir(dir_name);
+  WriteFileAtomically(dir / ExplorationRun::kFileName, json.dump());
+  try {
+    LoadExplorationRun(dir);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
 // Every field run.json stores, away from its default.
 ExplorationRun NonDefaultRun() {
   ExplorationRun run;
@@ -64,30 +85,17 @@ TEST(ExplorationRunTest, RunJsonRoundTripsEverythingAResumeNeeds) {
 }
 
 TEST(ExplorationRunTest, UnknownEnvKeyIsAnErrorNamingFileAndKey) {
-  const std::filesystem::path dir = FreshDir("unknown_key");
-  nlohmann::json json = {{"version", 1},
-                         {"world", "w.json"},
-                         {"env", EnvOptionsToJson(ExplorationEnvOptions{})},
-                         {"trainer", ToJson(TrainerOptions{})}};
+  nlohmann::json json = DefaultRunJson();
   json["env"]["camera_fov"] = 1.0;
-  WriteFileAtomically(dir / ExplorationRun::kFileName, json.dump());
-  try {
-    LoadExplorationRun(dir);
-    FAIL() << "an unknown key was accepted";
-  } catch (const InputError& error) {
-    const std::string message = error.what();
-    EXPECT_NE(message.find("run.json"), std::string::npos) << message;
-    EXPECT_NE(message.find("camera_fov"), std::string::npos) << message;
-  }
+  const std::string message = LoadError(json, "unknown_key");
+  EXPECT_NE(message.find("run.json"), std::string::npos) << message;
+  EXPECT_NE(message.find("camera_fov"), std::string::npos) << message;
 }
 
 TEST(ExplorationRunTest, ARunJsonWithoutTheSpinDetectorKeysGetsTheDefaults) {
   // run folders written before the detector was configurable keep their meaning
   const std::filesystem::path dir = FreshDir("old_env");
-  nlohmann::json json = {{"version", 1},
-                         {"world", "w.json"},
-                         {"env", EnvOptionsToJson(ExplorationEnvOptions{})},
-                         {"trainer", ToJson(TrainerOptions{})}};
+  nlohmann::json json = DefaultRunJson();
   for (const char* key : {"spin_window_s", "spin_min_turn_rad", "spin_max_extent_m"}) {
     ASSERT_EQ(json["env"].erase(key), 1u) << key;
   }
@@ -98,39 +106,20 @@ TEST(ExplorationRunTest, ARunJsonWithoutTheSpinDetectorKeysGetsTheDefaults) {
 }
 
 TEST(ExplorationRunTest, ANonPositiveSpinExtentIsAnErrorNamingTheKey) {
-  const std::filesystem::path dir = FreshDir("bad_spin");
-  nlohmann::json json = {{"version", 1},
-                         {"world", "w.json"},
-                         {"env", EnvOptionsToJson(ExplorationEnvOptions{})},
-                         {"trainer", ToJson(TrainerOptions{})}};
+  nlohmann::json json = DefaultRunJson();
   json["env"]["spin_max_extent_m"] = 0.0;
-  WriteFileAtomically(dir / ExplorationRun::kFileName, json.dump());
-  try {
-    LoadExplorationRun(dir);
-    FAIL() << "spin_max_extent_m = 0 was accepted";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("spin_max_extent_m"), std::string::npos)
-        << error.what();
-  }
+  const std::string message = LoadError(json, "bad_spin");
+  EXPECT_NE(message.find("spin_max_extent_m"), std::string::npos) << message;
 }
 
 TEST(ExplorationRunTest, OtherVersionsAndBadDriveModelsAreRejected) {
-  const std::filesystem::path dir = FreshDir("bad_values");
-  nlohmann::json json = {{"version", 2},
-                         {"world", "w.json"},
-                         {"env", EnvOptionsToJson(ExplorationEnvOptions{})},
-                         {"trainer", ToJson(TrainerOptions{})}};
-  WriteFileAtomically(dir / ExplorationRun::kFileName, json.dump());
-  EXPECT_THROW(LoadExplorationRun(dir), InputError);
+  nlohmann::json json = DefaultRunJson();
+  json["version"] = 2;
+  EXPECT_NE(LoadError(json, "bad_version").find("version"), std::string::npos);
   json["version"] = 1;
   json["env"]["drive_model"] = "hover";
-  WriteFileAtomically(dir / ExplorationRun::kFileName, json.dump());
-  try {
-    LoadExplorationRun(dir);
-    FAIL() << "drive_model \"hover\" was accepted";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("drive_model"), std::string::npos) << error.what();
-  }
+  const std::string message = LoadError(json, "bad_drive");
+  EXPECT_NE(message.find("drive_model"), std::string::npos) << message;
 }
 
 }  // namespace

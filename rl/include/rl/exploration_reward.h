@@ -16,7 +16,11 @@
 namespace asl::rl {
 
 /// How circling on the spot is caught. With |ω| ≤ π/3 rad/s a full turn takes at least 6 s, so
-/// the window must be longer than that for the detector to be able to fire at all.
+/// the window must be longer than that for the detector to be able to fire at all (the env
+/// refuses a window that cannot). The defaults catch circling on the spot but let a wide,
+/// gentle loop through: the 2.3 m loop at 0.5 m/s that PPO policies settle into on
+/// simple.json takes 14.6 s per turn (docs/RESULTS.md, "What the policies learned");
+/// window_s = 30 with max_extent_m = 4 catches it (`--spin-window 30 --spin-extent 4`).
 struct SpinDetectorOptions {
   double window_s = 10.0;  ///< sliding window length (s); must exceed 2π / ω_max
   double min_turn_rad = 2.0 * 3.14159265358979323846;  ///< net heading change that counts
