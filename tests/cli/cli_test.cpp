@@ -139,17 +139,27 @@ TEST(CliTest, EvalReportsWhatEachCollisionHit) {
     counted += count.get<int>();
   }
   EXPECT_EQ(counted, collisions);
-  // the CSV has the same collisions, one row per episode with the same nine columns
+  // the ground each episode covered: at least the spawn's 0.5 m square, at most one new
+  // square per 0.1 m step; the overall figure is their mean
+  double area_sum = 0.0;
+  for (const nlohmann::json& episode : out.at("episodes")) {
+    const double area = episode.at("visited_area_m2").get<double>();
+    EXPECT_GE(area, 0.25);
+    EXPECT_LE(area, 0.25 * (1 + episode.at("length").get<int>()));
+    area_sum += area;
+  }
+  EXPECT_NEAR(out.at("mean_visited_area_m2").get<double>(), area_sum / 12.0, 1e-9);
+  // the CSV has the same collisions, one row per episode with the same eleven columns
   std::istringstream csv(asl::ReadFile(dir.path() / "episodes.csv"));
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line,
-            "episode,return,length,collision,mean_v_mps,mean_abs_omega_radps,collision_step,"
-            "collided_with,collision_bearing_deg");
+            "episode,return,length,collision,mean_v_mps,mean_abs_omega_radps,simple_rotations,"
+            "visited_area_m2,collision_step,collided_with,collision_bearing_deg");
   int rows = 0, csv_collisions = 0;
   while (std::getline(csv, line)) {
     ++rows;
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 8) << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 10) << line;
     std::vector<std::string> fields;
     std::istringstream row(line);
     for (std::string field; std::getline(row, field, ',');) fields.push_back(field);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include <gmock/gmock.h>
@@ -33,6 +34,23 @@ BrightTargetOptions SmallTask() {
 EnvFactory Factory(BrightTargetOptions task = SmallTask()) {
   return [task](int) { return std::make_unique<BrightTargetEnv>(task); };
 }
+
+// `inner` with a training shaping of 0.75 on every step, declared in StepInfo::shaping_reward.
+class ShapedEnv final : public Env {
+ public:
+  explicit ShapedEnv(std::unique_ptr<Env> inner) : inner_(std::move(inner)) {}
+  ObservationSpec observation_spec() const override { return inner_->observation_spec(); }
+  void Reset(uint64_t seed, Observation& obs) override { inner_->Reset(seed, obs); }
+  StepResult Step(const Action& action, Observation& obs) override {
+    StepResult result = inner_->Step(action, obs);
+    result.reward += 0.75;
+    result.info.shaping_reward = 0.75;
+    return result;
+  }
+
+ private:
+  std::unique_ptr<Env> inner_;
+};
 
 // A small, fast configuration: 8 envs × 32 steps per update, 1 thread per role.
 TrainerOptions SmallRun(int updates) {
@@ -128,28 +146,37 @@ TEST(TrainerTest, LearnsTheBrightTargetTask) {
   EXPECT_LT(noisy1.mean_return, eval.mean_return);
 
   // training shaping (StepInfo::shaping_reward) is not part of an evaluated return
-  class ShapedEnv final : public Env {
-   public:
-    explicit ShapedEnv(Env& inner) : inner_(inner) {}
-    ObservationSpec observation_spec() const override { return inner_.observation_spec(); }
-    void Reset(uint64_t seed, Observation& o) override { inner_.Reset(seed, o); }
-    StepResult Step(const Action& action, Observation& o) override {
-      StepResult result = inner_.Step(action, o);
-      result.reward += 0.75;
-      result.info.shaping_reward = 0.75;
-      return result;
-    }
-
-   private:
-    Env& inner_;
-  };
-  ShapedEnv shaped(env);
+  ShapedEnv shaped(std::make_unique<BrightTargetEnv>(SmallTask()));
   const EvaluationResult shaped_eval =
       EvaluatePolicy(*policy, shaped, {.episodes = 20, .stochastic = false, .seed = 3});
   ASSERT_EQ(shaped_eval.episodes.size(), eval.episodes.size());
   for (size_t i = 0; i < eval.episodes.size(); ++i) {
     EXPECT_NEAR(shaped_eval.episodes[i].episode_return, eval.episodes[i].episode_return, 1e-9);
   }
+}
+
+TEST(TrainerTest, EpisodeReturnsLeaveOutTrainingShaping) {
+  // the first update's rollout comes from the same initial weights and seed with or without
+  // shaping, so its episodes are the same; their reported returns must be too
+  const auto first_returns = [](bool shaped) {
+    std::vector<double> returns;
+    const EnvFactory factory = [shaped](int) -> std::unique_ptr<Env> {
+      auto env = std::make_unique<BrightTargetEnv>(SmallTask());
+      if (!shaped) return env;
+      return std::make_unique<ShapedEnv>(std::move(env));
+    };
+    Trainer trainer(
+        SmallRun(1), factory,
+        {.on_episode = [&](const EpisodeStats& e) { returns.push_back(e.episode_return); },
+         .on_update = {},
+         .on_gradient_step = {}});
+    trainer.Run();
+    return returns;
+  };
+  const std::vector<double> plain = first_returns(false), shaped = first_returns(true);
+  ASSERT_GE(plain.size(), 8u);
+  ASSERT_EQ(shaped.size(), plain.size());
+  for (size_t i = 0; i < plain.size(); ++i) EXPECT_NEAR(shaped[i], plain[i], 1e-9) << i;
 }
 
 TEST(TrainerTest, ReportsEveryGradientStepBeforeItsUpdate) {

@@ -39,7 +39,7 @@ struct EpisodeStats {
   int64_t env_steps = 0;              ///< total env steps of the run when it ended
   int64_t update = 0;                 ///< completed updates when it ended
   int env_index = 0;                  ///< which env
-  double episode_return = 0.0;        ///< undiscounted sum of rewards
+  double episode_return = 0.0;        ///< undiscounted sum of rewards, less their shaping
   int length = 0;                     ///< steps
   bool collision = false;             ///< ended by a collision
   bool truncated = false;             ///< ended by the time limit
