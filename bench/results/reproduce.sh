@@ -182,6 +182,7 @@ for stage in "${stages[@]}"; do
       for algo in rppo ppo d3qn; do
         "$asl" explore --guidance none --world "$worlds/simple.json" --policy "$out/simple-$algo-s1/checkpoint.ckpt" --seconds 100 --patience 1000 --seed 5 --out "$out/circling-$algo" --json > "$out/circling-$algo.json"
       done
+      "$asl" explore --guidance none --world "$worlds/complex.json" --policy "$root/assets/policies/rppo_simple_to_complex.ckpt" --seconds 100 --patience 1000 --seed 5 --out "$out/circling-shipped-complex" --json > "$out/circling-shipped-complex.json"
       loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
       configs="$root/bench/results/configs"
       table2_lane loops-r2 "--spin-window 30 --spin-extent 4 --spin-reward -2" "$loops_eval" rppo-1 &
