@@ -313,6 +313,42 @@ EnvFactory BarFactory() {
   return [](int) { return std::make_unique<BarChoiceEnv>(); };
 }
 
+TEST(D3qnTrainerTest, EpisodeReturnsLeaveOutTrainingShaping) {
+  // 400 steps stay inside the 500-step warm-up: no learning, so the episodes are the same with
+  // or without a shaping of 0.75 per step, and so must their reported returns be
+  class ShapedBarChoiceEnv final : public Env {
+   public:
+    ObservationSpec observation_spec() const override { return inner_.observation_spec(); }
+    int num_discrete_actions() const override { return inner_.num_discrete_actions(); }
+    void Reset(uint64_t seed, Observation& obs) override { inner_.Reset(seed, obs); }
+    StepResult Step(const Action& action, Observation& obs) override {
+      StepResult result = inner_.Step(action, obs);
+      result.reward += 0.75;
+      result.info.shaping_reward = 0.75;
+      return result;
+    }
+
+   private:
+    BarChoiceEnv inner_;
+  };
+  const auto returns_of = [](EnvFactory factory) {
+    std::vector<double> returns;
+    D3qnTrainer trainer(
+        SmallD3qnRun(400), std::move(factory),
+        {.on_episode = [&](const EpisodeStats& e) { returns.push_back(e.episode_return); },
+         .on_update = {},
+         .on_gradient_step = {}});
+    trainer.Run();
+    return returns;
+  };
+  const std::vector<double> plain = returns_of(BarFactory());
+  const std::vector<double> shaped =
+      returns_of([](int) { return std::make_unique<ShapedBarChoiceEnv>(); });
+  ASSERT_GE(plain.size(), 20u);
+  ASSERT_EQ(shaped.size(), plain.size());
+  for (size_t i = 0; i < plain.size(); ++i) EXPECT_NEAR(shaped[i], plain[i], 1e-9) << i;
+}
+
 TEST(D3qnTrainerTest, LearnsTheBarChoiceTaskAndThePolicyActsGreedily) {
   // Choosing at random survives a step with p = 1/3: a return of about 0.5 per episode. The
   // greedy policy loaded from the checkpoint must read the bar from the image and average at
