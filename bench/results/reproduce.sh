@@ -38,6 +38,10 @@ steps=1000000      # training budget on simple.json and from scratch on complex.
 table2_steps=512000  # the common budget of Table 2: 500 updates of 1,024 steps (RPPO: its checkpoint then)
 finetune_steps=500000
 budget_steps=2000000  # the 30-minute budget of issue 5 at the quiet-machine rate (~1,300 steps/s)
+# the simple-rotation detector that also catches wide loops (training), and the default one
+# that every Table 2 evaluation scores with, given explicitly since eval takes the run's own
+loops_train="--spin-window 30 --spin-extent 4 --spin-reward -0.5"
+loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
 
 keep_checkpoints() {  # keep_checkpoints RUN UPDATE...: copies the checkpoint written at each UPDATE
   local run=$1; shift
@@ -166,8 +170,6 @@ for stage in "${stages[@]}"; do
       # the default lets through (30 s window, 4 m extent, r_s -0.5), evaluated on eq. (2)
       # with the default detector, as every Table 2 row: RPPO and PPO on seeds 1-6, then
       # D3QN on seed 1 (~70 minutes on 2 cores)
-      loops_train="--spin-window 30 --spin-extent 4 --spin-reward -0.5"
-      loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
       table2_lane loops "$loops_train" "$loops_eval" rppo-1 rppo-2 rppo-3 rppo-4 rppo-5 rppo-6 d3qn-1 &
       lane_a=$!
       table2_lane loops "$loops_train" "$loops_eval" ppo-1 ppo-2 ppo-3 ppo-4 ppo-5 ppo-6
@@ -181,9 +183,10 @@ for stage in "${stages[@]}"; do
       # first (after table2-seeds) one 100 s episode of each seed-1 policy, for the figures
       for algo in rppo ppo d3qn; do
         "$asl" explore --guidance none --world "$worlds/simple.json" --policy "$out/simple-$algo-s1/checkpoint.ckpt" --seconds 100 --patience 1000 --seed 5 --out "$out/circling-$algo" --json > "$out/circling-$algo.json"
+        cp "$out/circling-$algo/map.png" "$out/circling_${algo}_simple.png"
       done
       "$asl" explore --guidance none --world "$worlds/complex.json" --policy "$root/assets/policies/rppo_simple_to_complex.ckpt" --seconds 100 --patience 1000 --seed 5 --out "$out/circling-shipped-complex" --json > "$out/circling-shipped-complex.json"
-      loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
+      cp "$out/circling-shipped-complex/map.png" "$out/circling_shipped_complex.png"
       configs="$root/bench/results/configs"
       table2_lane loops-r2 "--spin-window 30 --spin-extent 4 --spin-reward -2" "$loops_eval" rppo-1 &
       lane_a=$!

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "common/error.h"
+#include "rl/ground_coverage.h"
 
 namespace asl::rl {
 

@@ -102,7 +102,7 @@ void ExplorationEnv::Reset(uint64_t seed, Observation& obs) {
   const sim::Pose2 pose = simulator_->robot_pose();
   spin_detector_.Update(0.0, pose.x, pose.y, pose.theta);
   ground_.Clear();
-  ground_.Add(pose.x, pose.y);
+  if (options_.reward.new_ground_reward != 0.0) ground_.Add(pose.x, pose.y);
   steps_in_episode_ = 0;
   ++counters_.episodes;
   Observe({0.0, 0.0}, obs);
@@ -129,9 +129,10 @@ StepResult ExplorationEnv::Step(const Action& action, Observation& obs) {
   const StepReward reward = ComputeReward(options_.reward, command.v_mps, command.omega_radps,
                                           physics.collision, spinning);
   result.reward = reward.reward;
-  // the optional shaping: new ground pays (a collision step keeps its r_c alone)
-  if (ground_.Add(pose.x, pose.y) && !physics.collision &&
-      options_.reward.new_ground_reward != 0.0) {
+  // the optional shaping: new ground pays (a collision step keeps its r_c alone); off, the
+  // squares are not tracked at all
+  if (options_.reward.new_ground_reward != 0.0 && ground_.Add(pose.x, pose.y) &&
+      !physics.collision) {
     result.reward += options_.reward.new_ground_reward;
     result.info.shaping_reward = options_.reward.new_ground_reward;
   }

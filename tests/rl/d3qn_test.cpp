@@ -21,6 +21,7 @@
 #include "network_modules.h"
 #include "q_agent.h"
 #include "replay_buffer.h"
+#include "shaped_env.h"
 
 namespace asl::rl {
 namespace {
@@ -316,21 +317,6 @@ EnvFactory BarFactory() {
 TEST(D3qnTrainerTest, EpisodeReturnsLeaveOutTrainingShaping) {
   // 400 steps stay inside the 500-step warm-up: no learning, so the episodes are the same with
   // or without a shaping of 0.75 per step, and so must their reported returns be
-  class ShapedBarChoiceEnv final : public Env {
-   public:
-    ObservationSpec observation_spec() const override { return inner_.observation_spec(); }
-    int num_discrete_actions() const override { return inner_.num_discrete_actions(); }
-    void Reset(uint64_t seed, Observation& obs) override { inner_.Reset(seed, obs); }
-    StepResult Step(const Action& action, Observation& obs) override {
-      StepResult result = inner_.Step(action, obs);
-      result.reward += 0.75;
-      result.info.shaping_reward = 0.75;
-      return result;
-    }
-
-   private:
-    BarChoiceEnv inner_;
-  };
   const auto returns_of = [](EnvFactory factory) {
     std::vector<double> returns;
     D3qnTrainer trainer(
@@ -343,7 +329,7 @@ TEST(D3qnTrainerTest, EpisodeReturnsLeaveOutTrainingShaping) {
   };
   const std::vector<double> plain = returns_of(BarFactory());
   const std::vector<double> shaped =
-      returns_of([](int) { return std::make_unique<ShapedBarChoiceEnv>(); });
+      returns_of([](int) { return std::make_unique<ShapedEnv>(std::make_unique<BarChoiceEnv>()); });
   ASSERT_GE(plain.size(), 20u);
   ASSERT_EQ(shaped.size(), plain.size());
   for (size_t i = 0; i < plain.size(); ++i) EXPECT_NEAR(shaped[i], plain[i], 1e-9) << i;

@@ -17,6 +17,8 @@
 #include "rl/policy.h"
 #include "rl/synthetic_env.h"
 
+#include "shaped_env.h"
+
 namespace asl::rl {
 namespace {
 
@@ -34,23 +36,6 @@ BrightTargetOptions SmallTask() {
 EnvFactory Factory(BrightTargetOptions task = SmallTask()) {
   return [task](int) { return std::make_unique<BrightTargetEnv>(task); };
 }
-
-// `inner` with a training shaping of 0.75 on every step, declared in StepInfo::shaping_reward.
-class ShapedEnv final : public Env {
- public:
-  explicit ShapedEnv(std::unique_ptr<Env> inner) : inner_(std::move(inner)) {}
-  ObservationSpec observation_spec() const override { return inner_->observation_spec(); }
-  void Reset(uint64_t seed, Observation& obs) override { inner_->Reset(seed, obs); }
-  StepResult Step(const Action& action, Observation& obs) override {
-    StepResult result = inner_->Step(action, obs);
-    result.reward += 0.75;
-    result.info.shaping_reward = 0.75;
-    return result;
-  }
-
- private:
-  std::unique_ptr<Env> inner_;
-};
 
 // A small, fast configuration: 8 envs × 32 steps per update, 1 thread per role.
 TrainerOptions SmallRun(int updates) {

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "rl/env.h"
-#include "rl/ground_coverage.h"
 #include "rl/policy.h"
 
 /// @file
