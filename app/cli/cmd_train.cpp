@@ -39,7 +39,9 @@ const char* const kTrainUsage =
     "  --learner-threads N      torch threads in updates (default 2; --config, resume: theirs)\n"
     "  --config FILE            trainer options as JSON (see rl/options.h), strict\n"
     "  --action-bound C         weight of the penalty on action means beyond the clip range\n"
-    "                           (ppo.action_bound_coef; default 0: the paper's loss)\n";
+    "                           (ppo.action_bound_coef; default 0: the paper's loss)\n"
+    "  --frame-stack K          the last K camera frames as the network's image (default 1;\n"
+    "                           finetune: the source's, or more: its first conv is inflated)\n";
 
 const char* const kFinetuneExtraUsage =
     "  --from CKPT              source checkpoint (e.g. runs/simple/checkpoint.ckpt)\n"
@@ -149,6 +151,19 @@ int RunTraining(Arguments& arguments, bool finetune) {
     run.trainer.transfer.freeze_trunk_updates = static_cast<int>(
         arguments.Integer("--freeze-trunk", run.trainer.transfer.freeze_trunk_updates));
   }
+  // after the source's options, so that a fine-tuned network can see more frames than its source
+  const long long frame_stack =
+      arguments.Integer("--frame-stack", run.trainer.observation.frame_stack);
+  if (have_run && frame_stack != run.trainer.observation.frame_stack) {
+    throw InputError("asl " + arguments.command() + ": " + out.string() + " was started with " +
+                     "--frame-stack " + std::to_string(run.trainer.observation.frame_stack) +
+                     "; drop --frame-stack to resume it, or start a new --out");
+  }
+  if (frame_stack < 1 || frame_stack > 16) {
+    throw InputError("asl " + arguments.command() + ": --frame-stack must be in [1, 16] (got " +
+                     std::to_string(frame_stack) + ")");
+  }
+  run.trainer.observation.frame_stack = static_cast<int>(frame_stack);
   ReadEnvFlags(arguments, run.env);
   arguments.Finish();
   if (have_run && !SameJson(rl::EnvOptionsToJson(run.env), rl::EnvOptionsToJson(stored.env))) {
@@ -215,8 +230,15 @@ int RunTraining(Arguments& arguments, bool finetune) {
                    static_cast<long long>(trainer.progress().env_steps));
     }
     if (finetune && trainer.transfer_report().copied > 0) {
-      std::fprintf(stderr, "transfer: %d tensors copied, %d kept as initialised\n",
-                   trainer.transfer_report().copied, trainer.transfer_report().skipped);
+      const rl::TransferReport& report = trainer.transfer_report();
+      std::fprintf(stderr, "transfer: %d tensors copied, %d kept as initialised\n", report.copied,
+                   report.skipped);
+      for (const std::string& name : report.inflated_names) {
+        std::fprintf(stderr,
+                     "transfer: %s inflated onto the newest of %d stacked frames (older frames "
+                     "start at zero)\n",
+                     name.c_str(), run.trainer.observation.frame_stack);
+      }
     }
   }
   std::signal(SIGINT, OnStopSignal);
@@ -250,6 +272,7 @@ int RunTraining(Arguments& arguments, bool finetune) {
   if (finetune) {
     result["transfer_copied"] = trainer.transfer_report().copied;
     result["transfer_skipped"] = trainer.transfer_report().skipped;
+    result["transfer_inflated"] = trainer.transfer_report().inflated_names;
   }
   if (json_output) {
     PrintJson(result);

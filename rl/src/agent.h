@@ -83,8 +83,10 @@ class Agent {
   /// @throws InputError "<source>: tensor '<name>' ..." on the first mismatch.
   void ImportTensors(const std::vector<NamedTensor>& tensors, const std::string& source);
 
-  /// Copies the "net.*" tensors whose name and shape match; resets the optimiser.
-  TransferReport TransferFrom(const std::vector<NamedTensor>& tensors);
+  /// Copies the "net.*" tensors whose name and shape match, and inflates the first convolution of a
+  /// source with fewer stacked frames (`frames`, rl/checkpoint.h); resets the optimiser.
+  TransferReport TransferFrom(const std::vector<NamedTensor>& tensors,
+                              const TransferFrames& frames = {});
 
   NetworkSummary Describe() const;
   const NetworkInput& input() const;

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "common/assert.h"
@@ -459,6 +460,59 @@ void CopyInto(torch::Tensor& target, const NamedTensor& source) {
   torch::NoGradGuard no_grad;
   target.copy_(
       torch::from_blob(const_cast<float*>(source.values.data()), source.shape, torch::kFloat));
+}
+
+namespace {
+
+/// Whether `source` is the first convolution of a network with fewer stacked frames than
+/// `target`'s: the same output channels and kernel, and frames.source_frames frames of
+/// frames.channels_per_frame channels against frames.target_frames of them.
+bool IsInflatable(const NamedTensor& source, const std::vector<int64_t>& target,
+                  const TransferFrames& frames) {
+  const int64_t c = frames.channels_per_frame;
+  return source.name == "net.conv1.weight" && c > 0 &&
+         frames.target_frames > frames.source_frames && source.shape.size() == 4 &&
+         target.size() == 4 && source.shape[0] == target[0] && source.shape[2] == target[2] &&
+         source.shape[3] == target[3] && source.shape[1] == c * frames.source_frames &&
+         target[1] == c * frames.target_frames;
+}
+
+}  // namespace
+
+TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
+                                   std::vector<torch::Tensor>& params,
+                                   const std::vector<NamedTensor>& tensors,
+                                   const TransferFrames& frames) {
+  std::map<std::string, const NamedTensor*> by_name;
+  for (const NamedTensor& t : tensors) by_name[t.name] = &t;
+  TransferReport report;
+  for (size_t i = 0; i < params.size(); ++i) {
+    const auto it = by_name.find(names[i]);
+    const std::vector<int64_t> expected(params[i].sizes().begin(), params[i].sizes().end());
+    if (it == by_name.end()) {
+      report.skipped_names.push_back(names[i] + " (not in source)");
+    } else if (it->second->shape == expected) {
+      CopyInto(params[i], *it->second);
+      report.copied_names.push_back(names[i]);
+    } else if (IsInflatable(*it->second, expected, frames)) {
+      // frames are stacked oldest first along the input channels: the source's frames are the
+      // target's newest, so the target sees what the source saw and ignores the older frames
+      // until it learns to use them
+      torch::NoGradGuard no_grad;
+      const int64_t newest = expected[1] - it->second->shape[1];
+      params[i].zero_();
+      torch::Tensor newest_frames = params[i].narrow(1, newest, it->second->shape[1]);
+      CopyInto(newest_frames, *it->second);
+      report.copied_names.push_back(names[i]);
+      report.inflated_names.push_back(names[i]);
+    } else {
+      report.skipped_names.push_back(names[i] + " (shape " + ShapeText(it->second->shape) + " vs " +
+                                     ShapeText(expected) + ")");
+    }
+  }
+  report.copied = static_cast<int>(report.copied_names.size());
+  report.skipped = static_cast<int>(report.skipped_names.size());
+  return report;
 }
 
 }  // namespace internal

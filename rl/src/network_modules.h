@@ -36,6 +36,14 @@ std::string ShapeText(const std::vector<int64_t>& shape);
 /// Copies `source`'s values into `target` (same shape; the caller checked).
 void CopyInto(torch::Tensor& target, const NamedTensor& source);
 
+/// The transfer both agents share: copies into `params` (named `names`, "net.*") every source
+/// tensor of the same name and shape, and inflates the first convolution ("net.conv1.weight")
+/// of a source with fewer stacked frames (`frames`). The caller resets its optimiser.
+TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
+                                   std::vector<torch::Tensor>& params,
+                                   const std::vector<NamedTensor>& tensors,
+                                   const TransferFrames& frames);
+
 /// Orthogonal initialisation (Saxe et al.) from our own generator, so a run seed fixes the
 /// weights without touching torch's global generator. Biases are zeroed by the caller.
 void OrthogonalInit(torch::Tensor weight, double gain, std::mt19937_64& rng);

@@ -226,26 +226,10 @@ void QAgent::ImportTensors(const std::vector<NamedTensor>& tensors, const std::s
   }
 }
 
-TransferReport QAgent::TransferFrom(const std::vector<NamedTensor>& tensors) {
+TransferReport QAgent::TransferFrom(const std::vector<NamedTensor>& tensors,
+                                    const TransferFrames& frames) {
   Impl& im = *impl_;
-  std::map<std::string, const NamedTensor*> by_name;
-  for (const NamedTensor& t : tensors) by_name[t.name] = &t;
-  TransferReport report;
-  for (size_t i = 0; i < im.params.size(); ++i) {
-    const auto it = by_name.find(im.names[i]);
-    const std::vector<int64_t> expected = ShapeOf(im.params[i]);
-    if (it == by_name.end()) {
-      report.skipped_names.push_back(im.names[i] + " (not in source)");
-    } else if (it->second->shape != expected) {
-      report.skipped_names.push_back(im.names[i] + " (shape " + ShapeText(it->second->shape) +
-                                     " vs " + ShapeText(expected) + ")");
-    } else {
-      CopyInto(im.params[i], *it->second);
-      report.copied_names.push_back(im.names[i]);
-    }
-  }
-  report.copied = static_cast<int>(report.copied_names.size());
-  report.skipped = static_cast<int>(report.skipped_names.size());
+  TransferReport report = CopyMatchingTensors(im.names, im.params, tensors, frames);
   UpdateTarget(1.0);
   im.ResetOptimizer();
   return report;

@@ -66,8 +66,10 @@ class QAgent {
   void ImportTensors(const std::vector<NamedTensor>& tensors, const std::string& source);
 
   /// Copies the "net.*" tensors whose name and shape match (e.g. the trunk of a ppo
-  /// checkpoint), sets the target to the result and resets the optimiser.
-  TransferReport TransferFrom(const std::vector<NamedTensor>& tensors);
+  /// checkpoint; a source with fewer stacked frames: see TransferFrames), sets the target to the
+  /// result and resets the optimiser.
+  TransferReport TransferFrom(const std::vector<NamedTensor>& tensors,
+                              const TransferFrames& frames = {});
 
   NetworkSummary Describe() const;
   const NetworkInput& input() const;

@@ -90,6 +90,15 @@ void CheckResumeMatches(const Checkpoint& checkpoint, const NetworkInput& input,
   }
 }
 
+TransferFrames FramesOf(const Checkpoint& source, const ObservationSpec& spec,
+                        const TrainerOptions& options) {
+  const bool same_frames = source.env_channels == spec.channels &&
+                           source.input.height == spec.height && source.input.width == spec.width;
+  return {.channels_per_frame = same_frames ? spec.channels : 0,
+          .source_frames = source.options.observation.frame_stack,
+          .target_frames = options.observation.frame_stack};
+}
+
 std::string RngToText(const std::mt19937_64& rng) {
   std::ostringstream out;
   out << rng;

@@ -62,6 +62,11 @@ class RunControl {
 void CheckResumeMatches(const Checkpoint& checkpoint, const NetworkInput& input, int num_envs,
                         const std::string& source);
 
+/// The frames of a transfer from `source` to a network for envs of `spec` under `options`;
+/// channels_per_frame is 0 (no inflation) when the two envs' frames differ.
+TransferFrames FramesOf(const Checkpoint& source, const ObservationSpec& spec,
+                        const TrainerOptions& options);
+
 /// The generator's state as text (operator<<), for checkpoints.
 std::string RngToText(const std::mt19937_64& rng);
 /// The inverse. @throws InputError "<source>: rng: ..." for a malformed state.

@@ -199,6 +199,31 @@ TEST(CliTest, MalformedFlags) {
   ExpectRejected(
       {"train", "--world", world, "--steps", "1000", "--out", "run", "--action-bound", "-1"},
       HasSubstr("ppo.action_bound_coef: must be >= 0"), dir);
+  ExpectRejected(
+      {"train", "--world", world, "--steps", "1000", "--out", "run", "--frame-stack", "0"},
+      HasSubstr("--frame-stack must be in [1, 16] (got 0)"), dir);
+}
+
+TEST(CliTest, FinetuneOntoMoreFramesInflatesTheFirstConvolution) {
+  // the shipped one-frame policy fine-tuned with three frames: every tensor transfers, the
+  // first convolution onto the newest frame
+  const TempDir dir;
+  const std::string policy =
+      (kSource / "assets" / "policies" / "rppo_simple_to_complex.ckpt").string();
+  const Result r = RunAsl({"finetune", "--from", policy, "--world", kSimpleWorld.string(),
+                           "--frame-stack", "3", "--envs", "2", "--steps", "256", "--actor-threads",
+                           "1", "--learner-threads", "1", "--out", "run", "--json"},
+                          dir.path());
+  ASSERT_TRUE(r.exited);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json out = nlohmann::json::parse(r.out);
+  EXPECT_EQ(out.at("transfer_inflated"), nlohmann::json::array({"net.conv1.weight"}));
+  EXPECT_EQ(out.at("transfer_skipped").get<int>(), 0);
+  const nlohmann::json run = nlohmann::json::parse(asl::ReadFile(dir.path() / "run" / "run.json"));
+  EXPECT_EQ(run.at("trainer").at("observation").at("frame_stack").get<int>(), 3);
+  // and a resume keeps the run's frames
+  ExpectRejected({"finetune", "--out", "run", "--resume", "--frame-stack", "2", "--steps", "512"},
+                 HasSubstr("was started with --frame-stack 3; drop --frame-stack"), dir);
 }
 
 TEST(CliTest, MissingInputFiles) {

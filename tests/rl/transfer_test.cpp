@@ -1,6 +1,10 @@
 #include <algorithm>
+#include <array>
 #include <map>
+#include <random>
 #include <set>
+#include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -72,6 +76,53 @@ TEST(TransferTest, CopiesExactlyTheTensorsWithMatchingNameAndShape) {
     EXPECT_TRUE(std::all_of(t.values.begin(), t.values.end(), [](float v) { return v == 0; }))
         << t.name;
   }
+}
+
+TEST(TransferTest, InflatesTheFirstConvolutionOntoTheNewestOfMoreStackedFrames) {
+  NetworkOptions options;
+  options.hidden_sizes = {32, 16};
+  // the source sees one RGB frame; the target two (oldest first along the channels)
+  const NetworkInput two_frames{.channels = 6, .height = 36, .width = 48, .state_size = 2};
+  internal::Agent source(options, PpoOptions{}, kInput, 1);
+  internal::Agent target(options, PpoOptions{}, two_frames, 2);
+
+  const TransferReport report =
+      target.TransferFrom(source.ExportTensors(false),
+                          {.channels_per_frame = 3, .source_frames = 1, .target_frames = 2});
+  EXPECT_EQ(report.inflated_names, std::vector<std::string>{"net.conv1.weight"});
+  EXPECT_EQ(report.skipped, 0) << ::testing::PrintToString(report.skipped_names);
+  const NamedTensor from = ByName(source.ExportTensors(false)).at("net.conv1.weight");
+  const NamedTensor to = ByName(target.ExportTensors(false)).at("net.conv1.weight");
+  ASSERT_EQ(to.shape, (std::vector<int64_t>{from.shape[0], 6, from.shape[2], from.shape[3]}));
+  const int64_t kernel = from.shape[2] * from.shape[3];
+  for (int64_t o = 0; o < from.shape[0]; ++o) {
+    for (int64_t k = 0; k < 3 * kernel; ++k) {
+      EXPECT_EQ(to.values[o * 6 * kernel + k], 0.0f) << "older frame, output " << o;
+      EXPECT_EQ(to.values[o * 6 * kernel + 3 * kernel + k], from.values[o * 3 * kernel + k])
+          << "newest frame, output " << o;
+    }
+  }
+
+  // so the target acts as the source did on the newest frame, whatever the older frame holds
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  const size_t frame = 3 * 36 * 48;
+  std::vector<float> stacked(2 * frame), state = {0.3f, -0.2f};
+  for (float& v : stacked) v = unit(rng);
+  const std::vector<float> newest(stacked.begin() + frame, stacked.end());
+  std::array<float, 2> source_mean{}, target_mean{};
+  float source_value = 0, target_value = 0;
+  source.Act(newest.data(), state.data(), 1, source_mean.data(), &source_value);
+  target.Act(stacked.data(), state.data(), 1, target_mean.data(), &target_value);
+  EXPECT_NEAR(target_mean[0], source_mean[0], 1e-5);
+  EXPECT_NEAR(target_mean[1], source_mean[1], 1e-5);
+  EXPECT_NEAR(target_value, source_value, 1e-5);
+
+  // without the frame layout the shapes just differ: nothing is guessed
+  internal::Agent unknown(options, PpoOptions{}, two_frames, 3);
+  const TransferReport plain = unknown.TransferFrom(source.ExportTensors(false));
+  EXPECT_TRUE(plain.inflated_names.empty());
+  EXPECT_EQ(plain.skipped, 1);
 }
 
 }  // namespace

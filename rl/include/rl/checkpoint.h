@@ -55,12 +55,24 @@ void SaveCheckpoint(const std::filesystem::path& path, const Checkpoint& checkpo
 Checkpoint LoadCheckpoint(const std::filesystem::path& path);
 
 /// What a transfer copied: tensors of the target network whose name and shape matched a tensor
-/// of the source checkpoint were copied, all others kept their fresh initialisation.
+/// of the source checkpoint were copied, all others kept their fresh initialisation. A source
+/// with fewer stacked frames than the target gives its first convolution's weights to the
+/// target's newest frames (the older frames' weights start at zero), so the fine-tuned network
+/// starts out computing what the source did; that tensor is counted as copied and also listed
+/// in inflated_names.
 struct TransferReport {
-  int copied = 0;   ///< tensors copied from the source
+  int copied = 0;   ///< tensors copied from the source (inflated ones included)
   int skipped = 0;  ///< target tensors left as initialised
   std::vector<std::string> copied_names;
-  std::vector<std::string> skipped_names;  ///< with the reason, e.g. "net.actor.0.weight (shape)"
+  std::vector<std::string> skipped_names;   ///< with the reason, e.g. "net.actor.0.weight (shape)"
+  std::vector<std::string> inflated_names;  ///< copied onto the newest of more stacked frames
+};
+
+/// The image frames of a transfer's source and target networks (see TransferReport).
+struct TransferFrames {
+  int channels_per_frame = 0;  ///< channels of one Env frame, the same for both; 0: unknown
+  int source_frames = 1;       ///< observation.frame_stack of the source checkpoint
+  int target_frames = 1;       ///< observation.frame_stack of the network being trained
 };
 
 }  // namespace asl::rl
