@@ -16,7 +16,8 @@
 # RPPO, 4M steps), table2-seeds (Table 2's three on training seeds 1-6, ~2 hours),
 # table2-loops (the same with a simple-rotation detector that also catches wide loops, RPPO
 # and PPO on seeds 1-6 and D3QN on seed 1, ~70 minutes) and circling (other one-seed attempts
-# to stop the PPO policies circling, ~35 minutes) are run only when named.
+# to stop the PPO policies circling, ~35 minutes) and table2-reuse (Table 2's RPPO and PPO
+# learning from each sample twice, seeds 1-6, ~85 minutes) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -173,6 +174,15 @@ for stage in "${stages[@]}"; do
       table2_lane loops "$loops_train" "$loops_eval" rppo-1 rppo-2 rppo-3 rppo-4 rppo-5 rppo-6 d3qn-1 &
       lane_a=$!
       table2_lane loops "$loops_train" "$loops_eval" ppo-1 ppo-2 ppo-3 ppo-4 ppo-5 ppo-6
+      wait $lane_a ;;
+    table2-reuse)
+      # Table 2's RPPO and PPO with 8 minibatches of 256 per update instead of 4: each sample
+      # is learned from twice on average, as D3QN's batch of 64 every 32 steps does; seeds
+      # 1-6, two lanes side by side (~85 minutes on 2 cores), evaluated like table2-seeds
+      reuse="--config $root/bench/results/configs/ppo_minibatches8.json"
+      table2_lane reuse "$reuse" "" rppo-1 rppo-2 rppo-3 rppo-4 rppo-5 rppo-6 &
+      lane_a=$!
+      table2_lane reuse "$reuse" "" ppo-1 ppo-2 ppo-3 ppo-4 ppo-5 ppo-6
       wait $lane_a ;;
     circling)
       # the one-seed attempts at the Table 2 budget to make PPO and RPPO stop circling, each
