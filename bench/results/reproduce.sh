@@ -17,7 +17,8 @@
 # table2-loops (the same with a simple-rotation detector that also catches wide loops, RPPO
 # and PPO on seeds 1-6 and D3QN on seed 1, ~70 minutes) and circling (other one-seed attempts
 # to stop the PPO policies circling, ~35 minutes) and table2-reuse (Table 2's RPPO and PPO
-# learning from each sample twice, seeds 1-6, ~85 minutes) are run only when named.
+# learning from each sample twice, seeds 1-6, ~85 minutes; after table2-seeds for its
+# figures' D3QN curve) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -183,7 +184,12 @@ for stage in "${stages[@]}"; do
       table2_lane reuse "$reuse" "" rppo-1 rppo-2 rppo-3 rppo-4 rppo-5 rppo-6 &
       lane_a=$!
       table2_lane reuse "$reuse" "" ppo-1 ppo-2 ppo-3 ppo-4 ppo-5 ppo-6
-      wait $lane_a ;;
+      wait $lane_a
+      # the curves of seed 1, beside table2-seeds' D3QN of seed 1
+      "$figures" curves --out "$out/fig12_reuse_returns.png" --title "Episode return on simple.json (PPO variants: 8 minibatches per update; seed 1)" --window 100 --max-x $table2_steps \
+        "$out/reuse-rppo-s1=RPPO" "$out/reuse-ppo-s1=PPO" "$out/simple-d3qn-s1=D3QN"
+      "$figures" curves --out "$out/fig13_reuse_avg_reward.png" --title "Average instantaneous reward on simple.json (PPO variants: 8 minibatches; seed 1)" --y avg_reward --window 100 --max-x $table2_steps \
+        "$out/reuse-rppo-s1=RPPO" "$out/reuse-ppo-s1=PPO" "$out/simple-d3qn-s1=D3QN" ;;
     circling)
       # the one-seed attempts at the Table 2 budget to make PPO and RPPO stop circling, each
       # evaluated on eq. (2) with the default detector (~35 minutes on 2 cores; the wide
