@@ -17,7 +17,7 @@
 # table2-loops (the same with a simple-rotation detector that also catches wide loops, RPPO
 # and PPO on seeds 1-6 and D3QN on seed 1, ~70 minutes) and circling (other one-seed attempts
 # to stop the PPO policies circling, ~35 minutes) and table2-reuse (Table 2's RPPO and PPO
-# learning from each sample twice, seeds 1-6, ~85 minutes; after table2-seeds for its
+# learning from each sample twice, seeds 1-6, ~95 minutes; after table2-seeds for its
 # figures' D3QN curve) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
@@ -179,7 +179,7 @@ for stage in "${stages[@]}"; do
     table2-reuse)
       # Table 2's RPPO and PPO with 8 minibatches of 256 per update instead of 4: each sample
       # is learned from twice on average, as D3QN's batch of 64 every 32 steps does; seeds
-      # 1-6, two lanes side by side (~85 minutes on 2 cores), evaluated like table2-seeds
+      # 1-6, two lanes side by side (~95 minutes on 2 cores), evaluated like table2-seeds
       reuse="--config $root/bench/results/configs/ppo_minibatches8.json"
       table2_lane reuse "$reuse" "" rppo-1 rppo-2 rppo-3 rppo-4 rppo-5 rppo-6 &
       lane_a=$!
