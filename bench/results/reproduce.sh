@@ -18,7 +18,9 @@
 # and PPO on seeds 1-6 and D3QN on seed 1, ~70 minutes) and circling (other one-seed attempts
 # to stop the PPO policies circling, ~35 minutes) and table2-reuse (Table 2's RPPO and PPO
 # learning from each sample twice, seeds 1-6, ~95 minutes; after table2-seeds for its
-# figures' D3QN curve) are run only when named.
+# figures' D3QN curve) and transfer-stack (complex.json with three stacked frames: fine-tuned
+# from a one-frame simple-world RPPO it trains first vs from scratch, 2M steps each, ~110
+# minutes on 2 cores) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -150,6 +152,27 @@ for stage in "${stages[@]}"; do
         "$figures" curves --out "$out/transfer_4m_$y.png" --title "complex.json, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/complex-ft-4m=RPPO fine-tuned" "$out/complex-scratch-4m=RPPO from scratch"
       done ;;
+    transfer-stack)
+      # complex.json with the last three camera frames as the image: fine-tuned from a
+      # one-frame RPPO trained here for 2M steps on simple.json (finetune --frame-stack 3
+      # inflates its first convolution onto the newest frame) against RPPO from scratch with
+      # the same three frames; 2M-step budgets, one actor and one learner thread per run, the
+      # source and then the fine-tuning beside the run from scratch; every 245th update's
+      # checkpoint (~250k steps) and the final one evaluated twice
+      train stack-scratch3 train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --action-bound 1 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245 &
+      scratch=$!
+      train stack-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1
+      train stack-ft3 finetune --from "$out/stack-source/checkpoint.ckpt" --world "$worlds/complex.json" --action-bound 1 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      wait $scratch
+      for run in stack-ft3 stack-scratch3; do
+        for ckpt in "$out/$run"/checkpoint_u*.ckpt "$out/$run/checkpoint.ckpt"; do
+          evaluate_twice "$ckpt" "$worlds/complex.json" "${run}_$(basename "$ckpt" .ckpt)"
+        done
+      done
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_stack3_$y.png" --title "complex.json, three stacked frames: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+          "$out/stack-ft3=RPPO fine-tuned" "$out/stack-scratch3=RPPO from scratch"
+      done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
       # its RPPO from scratch; every 245th update's checkpoint kept and evaluated on the 100
@@ -252,7 +275,7 @@ for stage in "${stages[@]}"; do
         "$asl" explore --guidance none --world "$worlds/$world.json" --policy "$policy" --seconds 300 --seed 1 --out "$out/explore_${world}_alone" --json > "$out/explore_${world}_alone.json"
       done
       for seed in $(seq 2 20); do
-        "$asl" explore --world "$worlds/unknown.json" --policy "$policy" --seconds 300 --seed $seed --out "$out/explore_unknown_s$seed" --json > "$out/explore_unknown_s$seed.json"
+        "$asl" explore --world "$worlds/unknown.json" --policy "$policy" --seconds 300 --seed "$seed" --out "$out/explore_unknown_s$seed" --json > "$out/explore_unknown_s$seed.json"
       done
       for seed in 2 3 4 5; do
         "$asl" explore --world "$worlds/complex.json" --policy "$policy" --seconds 300 --seed $seed --out "$out/explore_complex_s$seed" --json > "$out/explore_complex_s$seed.json"
