@@ -19,8 +19,8 @@
 # to stop the PPO policies circling, ~35 minutes) and table2-reuse (Table 2's RPPO and PPO
 # learning from each sample twice, seeds 1-6, ~95 minutes; after table2-seeds for its
 # figures' D3QN curve) and transfer-stack (complex.json with three stacked frames: fine-tuned
-# from a one-frame simple-world RPPO it trains first vs from scratch, 2M steps each, ~110
-# minutes on 2 cores) are run only when named.
+# from a one-frame simple-world RPPO it trains first vs from scratch, and that source
+# fine-tuned with one frame; 2M steps each, ~2.5 hours on 2 cores) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -157,21 +157,25 @@ for stage in "${stages[@]}"; do
       # one-frame RPPO trained here for 2M steps on simple.json (finetune --frame-stack 3
       # inflates its first convolution onto the newest frame) against RPPO from scratch with
       # the same three frames; 2M-step budgets, one actor and one learner thread per run, the
-      # source and then the fine-tuning beside the run from scratch; every 245th update's
-      # checkpoint (~250k steps) and the final one evaluated twice
-      train stack-scratch3 train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --action-bound 1 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245 &
-      scratch=$!
+      # source and then the fine-tuning beside the run from scratch and then (the control)
+      # the same source fine-tuned with one frame; every 245th update's checkpoint (~250k
+      # steps) and the final one evaluated twice
+      ( train stack-scratch3 train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --action-bound 1 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+        until [[ -s "$out/stack-source.json" ]]; do sleep 10; done  # the source's summary: it has finished
+        train stack-ft1 finetune --from "$out/stack-source/checkpoint.ckpt" --world "$worlds/complex.json" --action-bound 1 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245 ) &
+      lane_b=$!
       train stack-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1
       train stack-ft3 finetune --from "$out/stack-source/checkpoint.ckpt" --world "$worlds/complex.json" --action-bound 1 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
-      wait $scratch
-      for run in stack-ft3 stack-scratch3; do
+      wait $lane_b
+      "$asl" eval --policy "$out/stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_stack-source.json"
+      for run in stack-ft3 stack-scratch3 stack-ft1; do
         for ckpt in "$out/$run"/checkpoint_u*.ckpt "$out/$run/checkpoint.ckpt"; do
           evaluate_twice "$ckpt" "$worlds/complex.json" "${run}_$(basename "$ckpt" .ckpt)"
         done
       done
       for y in return collision; do
-        "$figures" curves --out "$out/transfer_stack3_$y.png" --title "complex.json, three stacked frames: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
-          "$out/stack-ft3=RPPO fine-tuned" "$out/stack-scratch3=RPPO from scratch"
+        "$figures" curves --out "$out/transfer_stack3_$y.png" --title "complex.json: fine-tuned from simple.json vs from scratch, 2M steps" --y $y --window 200 \
+          "$out/stack-ft3=fine-tuned, 3 frames" "$out/stack-scratch3=from scratch, 3 frames" "$out/stack-ft1=fine-tuned, 1 frame"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
