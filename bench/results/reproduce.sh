@@ -20,7 +20,7 @@
 # learning from each sample twice, seeds 1-6, ~95 minutes; after table2-seeds for its
 # figures' D3QN curve) and transfer-stack (complex.json with three stacked frames: fine-tuned
 # from a one-frame simple-world RPPO it trains first vs from scratch, and that source
-# fine-tuned with one frame; 2M steps each, ~2.5 hours on 2 cores) are run only when named.
+# fine-tuned with one frame; 2M steps each, ~2 hours on 2 cores) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
