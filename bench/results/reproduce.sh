@@ -67,6 +67,16 @@ evaluate_twice() {  # evaluate_twice CKPT WORLD NAME [EVAL_FLAG...]: the 20 epis
   mv "$out/eval100_$name.json.tmp" "$out/eval100_$name.json"
 }
 
+evaluate_kept_twice() {  # evaluate_kept_twice WORLD RUN...: evaluate_twice on every kept checkpoint and the final one
+  local world=$1 run ckpt
+  shift
+  for run in "$@"; do
+    for ckpt in "$out/$run"/checkpoint_u*.ckpt "$out/$run/checkpoint.ckpt"; do
+      evaluate_twice "$ckpt" "$world" "${run}_$(basename "$ckpt" .ckpt)"
+    done
+  done
+}
+
 table2_lane() {  # table2_lane PREFIX "TRAIN_FLAGS" "EVAL_FLAGS" ALGO-SEED...: Table 2 runs, one after the other
   local prefix=$1 flags=$2 eval_flags=$3 job algo seed run
   shift 3
@@ -143,11 +153,7 @@ for stage in "${stages[@]}"; do
       ft=$!
       train complex-scratch-4m train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --action-bound 1 --steps 4000000 --seed 1 --actor-threads 1 --learner-threads 1
       wait $ft $snapshot_ft $snapshot_scratch
-      for run in complex-ft-4m complex-scratch-4m; do
-        for ckpt in "$out/$run"/checkpoint_u*.ckpt "$out/$run/checkpoint.ckpt"; do
-          evaluate_twice "$ckpt" "$worlds/complex.json" "${run}_$(basename "$ckpt" .ckpt)"
-        done
-      done
+      evaluate_kept_twice "$worlds/complex.json" complex-ft-4m complex-scratch-4m
       for y in return collision; do
         "$figures" curves --out "$out/transfer_4m_$y.png" --title "complex.json, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/complex-ft-4m=RPPO fine-tuned" "$out/complex-scratch-4m=RPPO from scratch"
@@ -168,11 +174,7 @@ for stage in "${stages[@]}"; do
       train stack-ft3 finetune --from "$out/stack-source/checkpoint.ckpt" --world "$worlds/complex.json" --action-bound 1 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
       wait $lane_b
       "$asl" eval --policy "$out/stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_stack-source.json"
-      for run in stack-ft3 stack-scratch3 stack-ft1; do
-        for ckpt in "$out/$run"/checkpoint_u*.ckpt "$out/$run/checkpoint.ckpt"; do
-          evaluate_twice "$ckpt" "$worlds/complex.json" "${run}_$(basename "$ckpt" .ckpt)"
-        done
-      done
+      evaluate_kept_twice "$worlds/complex.json" stack-ft3 stack-scratch3 stack-ft1
       for y in return collision; do
         "$figures" curves --out "$out/transfer_stack3_$y.png" --title "complex.json: fine-tuned from simple.json vs from scratch, 2M steps" --y $y --window 200 \
           "$out/stack-ft3=fine-tuned, 3 frames" "$out/stack-scratch3=from scratch, 3 frames" "$out/stack-ft1=fine-tuned, 1 frame"
