@@ -20,7 +20,8 @@
 # learning from each sample twice, seeds 1-6, ~95 minutes; after table2-seeds for its
 # figures' D3QN curve) and transfer-stack (complex.json with three stacked frames: fine-tuned
 # from a one-frame simple-world RPPO it trains first vs from scratch, and that source
-# fine-tuned with one frame; 2M steps each, ~2 hours on 2 cores) are run only when named.
+# fine-tuned with one frame; 2M steps each, ~2 hours on 2 cores) and transfer-stack-4m (after
+# transfer-stack: its three-frame pair with 4M-step budgets, ~2 hours) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -178,6 +179,19 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/transfer_stack3_$y.png" --title "complex.json: fine-tuned from simple.json vs from scratch, 2M steps" --y $y --window 200 \
           "$out/stack-ft3=fine-tuned, 3 frames" "$out/stack-scratch3=from scratch, 3 frames" "$out/stack-ft1=fine-tuned, 1 frame"
+      done ;;
+    transfer-stack-4m)
+      # transfer-stack's three-frame pair again with 4M-step budgets (the schedules decay over
+      # 4M steps), fine-tuned from transfer-stack's source; side by side, one actor and one
+      # learner thread each, every 245th update's checkpoint and the final one evaluated twice
+      train stack-ft3-4m finetune --from "$out/stack-source/checkpoint.ckpt" --world "$worlds/complex.json" --action-bound 1 --frame-stack 3 --steps 4000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245 &
+      ft=$!
+      train stack-scratch3-4m train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --action-bound 1 --frame-stack 3 --steps 4000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      wait $ft
+      evaluate_kept_twice "$worlds/complex.json" stack-ft3-4m stack-scratch3-4m
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_stack3_4m_$y.png" --title "complex.json, 3 frames, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+          "$out/stack-ft3-4m=fine-tuned, 3 frames" "$out/stack-scratch3-4m=from scratch, 3 frames"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
