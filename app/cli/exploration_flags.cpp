@@ -15,6 +15,8 @@ const char* const kEnvFlagsUsage =
     "  --spin-window S          simple rotation: the window of the detector (s, default 10)\n"
     "  --spin-extent M          simple rotation: the robot stayed within M m (default 1)\n"
     "  --spin-reward R          r_s, given each time the detector fires (default -0.5)\n"
+    "  --collision-reward R     r_c, given on the collision that ends an episode (default -10;\n"
+    "                           at most 0)\n"
     "  --new-ground-reward B    training shaping beyond eq. (2): B per step that enters a\n"
     "                           0.5 m square not visited in the episode (default 0: off;\n"
     "                           returns in episodes.csv and asl eval leave it out)\n";
@@ -57,6 +59,12 @@ void ReadEnvFlags(Arguments& arguments, rl::ExplorationEnvOptions& options) {
   options.reward.spin_reward = arguments.Number("--spin-reward", options.reward.spin_reward);
   if (!std::isfinite(options.reward.spin_reward)) {
     throw InputError("asl " + arguments.command() + ": --spin-reward must be a finite number");
+  }
+  options.reward.collision_reward =
+      arguments.Number("--collision-reward", options.reward.collision_reward);
+  if (!(std::isfinite(options.reward.collision_reward) && options.reward.collision_reward <= 0.0)) {
+    throw InputError("asl " + arguments.command() +
+                     ": --collision-reward must be a number <= 0 (a penalty; the paper's is -10)");
   }
   options.reward.new_ground_reward =
       arguments.Number("--new-ground-reward", options.reward.new_ground_reward);

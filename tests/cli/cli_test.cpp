@@ -202,6 +202,24 @@ TEST(CliTest, MalformedFlags) {
   ExpectRejected(
       {"train", "--world", world, "--steps", "1000", "--out", "run", "--frame-stack", "0"},
       HasSubstr("--frame-stack must be in [1, 16] (got 0)"), dir);
+  ExpectRejected(
+      {"train", "--world", world, "--steps", "1000", "--out", "run", "--collision-reward", "5"},
+      HasSubstr("--collision-reward must be a number <= 0"), dir);
+}
+
+TEST(CliTest, CollisionRewardFlagIsTheRunsAndAResumeKeepsIt) {
+  const TempDir dir;
+  const Result r = RunAsl({"train", "--world", kSimpleWorld.string(), "--collision-reward", "-20",
+                           "--envs", "2", "--steps", "256", "--actor-threads", "1",
+                           "--learner-threads", "1", "--out", "run", "--json"},
+                          dir.path());
+  ASSERT_TRUE(r.exited);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json run = nlohmann::json::parse(asl::ReadFile(dir.path() / "run" / "run.json"));
+  EXPECT_EQ(run.at("env").at("collision_reward").get<double>(), -20.0);
+  ExpectRejected(
+      {"train", "--out", "run", "--resume", "--collision-reward", "-10", "--steps", "512"},
+      HasSubstr("the environment flags differ"), dir);
 }
 
 TEST(CliTest, FinetuneOntoMoreFramesInflatesTheFirstConvolution) {
