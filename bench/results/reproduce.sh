@@ -47,6 +47,8 @@ budget_steps=2000000  # the 30-minute budget of issue 5 at the quiet-machine rat
 # that every Table 2 evaluation scores with, given explicitly since eval takes the run's own
 loops_train="--spin-window 30 --spin-extent 4 --spin-reward -0.5"
 loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
+# what every complex.json run of transfer-stack and transfer-stack-4m shares
+stack_pair=(--world "$worlds/complex.json" --action-bound 1 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245)
 
 keep_checkpoints() {  # keep_checkpoints RUN UPDATE...: copies the checkpoint written at each UPDATE
   local run=$1; shift
@@ -167,12 +169,12 @@ for stage in "${stages[@]}"; do
       # source and then the fine-tuning beside the run from scratch and then (the control)
       # the same source fine-tuned with one frame; every 245th update's checkpoint (~250k
       # steps) and the final one evaluated twice
-      ( train stack-scratch3 train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --action-bound 1 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      ( train stack-scratch3 train --algo rppo "${obs[@]}" --frame-stack 3 --steps 2000000 "${stack_pair[@]}"
         until [[ -s "$out/stack-source.json" ]]; do sleep 10; done  # the source's summary: it has finished
-        train stack-ft1 finetune --from "$out/stack-source/checkpoint.ckpt" --world "$worlds/complex.json" --action-bound 1 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245 ) &
+        train stack-ft1 finetune --from "$out/stack-source/checkpoint.ckpt" --steps 2000000 "${stack_pair[@]}" ) &
       lane_b=$!
       train stack-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1
-      train stack-ft3 finetune --from "$out/stack-source/checkpoint.ckpt" --world "$worlds/complex.json" --action-bound 1 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      train stack-ft3 finetune --from "$out/stack-source/checkpoint.ckpt" --frame-stack 3 --steps 2000000 "${stack_pair[@]}"
       wait $lane_b
       "$asl" eval --policy "$out/stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_stack-source.json"
       evaluate_kept_twice "$worlds/complex.json" stack-ft3 stack-scratch3 stack-ft1
@@ -184,9 +186,9 @@ for stage in "${stages[@]}"; do
       # transfer-stack's three-frame pair again with 4M-step budgets (the schedules decay over
       # 4M steps), fine-tuned from transfer-stack's source; side by side, one actor and one
       # learner thread each, every 245th update's checkpoint and the final one evaluated twice
-      train stack-ft3-4m finetune --from "$out/stack-source/checkpoint.ckpt" --world "$worlds/complex.json" --action-bound 1 --frame-stack 3 --steps 4000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245 &
+      train stack-ft3-4m finetune --from "$out/stack-source/checkpoint.ckpt" --frame-stack 3 --steps 4000000 "${stack_pair[@]}" &
       ft=$!
-      train stack-scratch3-4m train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --action-bound 1 --frame-stack 3 --steps 4000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      train stack-scratch3-4m train --algo rppo "${obs[@]}" --frame-stack 3 --steps 4000000 "${stack_pair[@]}"
       wait $ft
       evaluate_kept_twice "$worlds/complex.json" stack-ft3-4m stack-scratch3-4m
       for y in return collision; do
