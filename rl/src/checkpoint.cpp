@@ -23,6 +23,14 @@ uint32_t Crc32(std::string_view bytes) {
       crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
 }
 
+/// The array of strings at `key` of `object`.
+std::vector<std::string> StringsAt(JsonObject& object, std::string_view key) {
+  JsonArray array = object.Array(key);
+  std::vector<std::string> out;
+  for (size_t i = 0; i < array.size(); ++i) out.push_back(array[i].AsString());
+  return out;
+}
+
 }  // namespace
 
 void SaveCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
@@ -49,6 +57,12 @@ void SaveCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
         {"episodes", c.progress.episodes},
         {"elapsed_s", c.progress.elapsed_s}}},
       {"rng", {{"trainer", c.trainer_rng}, {"envs", c.env_rngs}}},
+      {"transfer",
+       {{"copied", c.transfer.copied},
+        {"skipped", c.transfer.skipped},
+        {"copied_names", c.transfer.copied_names},
+        {"skipped_names", c.transfer.skipped_names},
+        {"inflated_names", c.transfer.inflated_names}}},
       {"tensors", tensors},
   };
   const std::string header_text = header.dump();
@@ -114,9 +128,17 @@ Checkpoint LoadCheckpoint(const std::filesystem::path& path) {
   progress.Finish();
   JsonObject rng = top.Object("rng");
   c.trainer_rng = rng.String("trainer");
-  JsonArray envs = rng.Array("envs");
-  for (size_t i = 0; i < envs.size(); ++i) c.env_rngs.push_back(envs[i].AsString());
+  c.env_rngs = StringsAt(rng, "envs");
   rng.Finish();
+  if (top.Has("transfer")) {
+    JsonObject transfer = top.Object("transfer");
+    c.transfer.copied = static_cast<int>(transfer.Integer("copied"));
+    c.transfer.skipped = static_cast<int>(transfer.Integer("skipped"));
+    c.transfer.copied_names = StringsAt(transfer, "copied_names");
+    c.transfer.skipped_names = StringsAt(transfer, "skipped_names");
+    c.transfer.inflated_names = StringsAt(transfer, "inflated_names");
+    transfer.Finish();
+  }
   JsonArray tensors = top.Array("tensors");
   for (size_t i = 0; i < tensors.size(); ++i) {
     JsonObject entry = tensors[i].AsObject();

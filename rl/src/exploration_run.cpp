@@ -88,6 +88,9 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
     object.Fail("camera_width", "the camera needs at least 8 x 8 pixels");
   }
   if (options.max_steps < 1) object.Fail("max_steps", "must be >= 1");
+  if (!(options.reward.collision_reward <= 0.0)) {
+    object.Fail("collision_reward", "must be <= 0 (a penalty; the paper's is -10)");
+  }
   if (!(spin.window_s > 0.0)) object.Fail("spin_window_s", "must be > 0 (s; default 10)");
   if (!(spin.min_turn_rad > 0.0)) object.Fail("spin_min_turn_rad", "must be > 0 (rad; default 2π)");
   if (!(spin.max_extent_m > 0.0)) object.Fail("spin_max_extent_m", "must be > 0 (m; default 1)");

@@ -168,6 +168,7 @@ struct Trainer::Impl {
     c.trainer_rng = internal::RngToText(rng);
     for (const EnvSlot& slot : slots) c.env_rngs.push_back(internal::RngToText(slot.seed_rng));
     c.tensors = agent->ExportTensors(true);
+    c.transfer = transfer;
     return c;
   }
 
@@ -521,6 +522,7 @@ Trainer::Trainer(const TrainerOptions& options_in, EnvFactory make_env, TrainerC
       internal::RngFromText(im.slots[n].seed_rng, resume_from->env_rngs[n], source);
     }
     im.progress = resume_from->progress;
+    im.transfer = resume_from->transfer;
     im.resumed = true;
   } else if (!o.transfer.source_checkpoint.empty()) {
     const Checkpoint source = LoadCheckpoint(o.transfer.source_checkpoint);

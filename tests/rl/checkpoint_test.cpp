@@ -67,9 +67,19 @@ Checkpoint MakeCheckpoint(const internal::Agent& agent) {
 TEST(CheckpointTest, RoundTripGivesIdenticalOutputs) {
   const auto dir = TempDir("ckpt_roundtrip");
   internal::Agent a(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 1);
-  const Checkpoint written = MakeCheckpoint(a);
+  Checkpoint written = MakeCheckpoint(a);
+  written.transfer = {.copied = 2,
+                      .skipped = 1,
+                      .copied_names = {"net.conv1.weight", "net.conv1.bias"},
+                      .skipped_names = {"net.actor.0.weight (shape)"},
+                      .inflated_names = {"net.conv1.weight"}};
   SaveCheckpoint(dir / "a.ckpt", written);
   const Checkpoint read = LoadCheckpoint(dir / "a.ckpt");
+  EXPECT_EQ(read.transfer.copied, 2);
+  EXPECT_EQ(read.transfer.skipped, 1);
+  EXPECT_EQ(read.transfer.copied_names, written.transfer.copied_names);
+  EXPECT_EQ(read.transfer.skipped_names, written.transfer.skipped_names);
+  EXPECT_EQ(read.transfer.inflated_names, written.transfer.inflated_names);
   EXPECT_EQ(read.progress.env_steps, 300);
   EXPECT_EQ(read.progress.episodes, 5);
   EXPECT_EQ(read.input, kInput);

@@ -112,6 +112,15 @@ TEST(ExplorationRunTest, ANonPositiveSpinExtentIsAnErrorNamingTheKey) {
   EXPECT_NE(message.find("spin_max_extent_m"), std::string::npos) << message;
 }
 
+TEST(ExplorationRunTest, APositiveCollisionRewardIsAnErrorNamingTheKey) {
+  // a "reward" for colliding would silently train the opposite of exploration
+  nlohmann::json json = DefaultRunJson();
+  json["env"]["collision_reward"] = 5.0;
+  const std::string message = LoadError(json, "bad_collision_reward");
+  EXPECT_NE(message.find("collision_reward"), std::string::npos) << message;
+  EXPECT_NE(message.find("<= 0"), std::string::npos) << message;
+}
+
 TEST(ExplorationRunTest, OtherVersionsAndBadDriveModelsAreRejected) {
   nlohmann::json json = DefaultRunJson();
   json["version"] = 2;

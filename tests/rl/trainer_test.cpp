@@ -335,6 +335,18 @@ TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
   trainer.Run();
   EXPECT_EQ(frozen, (std::vector<bool>{true, true}));
 
+  // a resumed fine-tuning still reports what its transfer copied when it started
+  TrainerOptions resume = target;
+  resume.resume = true;
+  resume.total_steps = SmallRun(3).total_steps;
+  Trainer resumed(resume,
+                  Factory(BrightTargetOptions{
+                      .channels = 3, .height = 36, .width = 48, .state_size = 2, .max_steps = 30}));
+  EXPECT_TRUE(resumed.resumed());
+  EXPECT_EQ(resumed.transfer_report().copied, trainer.transfer_report().copied);
+  EXPECT_EQ(resumed.transfer_report().skipped, 0);
+  EXPECT_EQ(resumed.transfer_report().copied_names, trainer.transfer_report().copied_names);
+
   std::map<std::string, std::vector<float>> before, after;
   for (const NamedTensor& t : LoadCheckpoint(source_file).tensors) before[t.name] = t.values;
   for (const NamedTensor& t : LoadCheckpoint(target_dir / Trainer::kCheckpointFile).tensors) {

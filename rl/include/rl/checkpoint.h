@@ -13,9 +13,9 @@
 /// full TrainerOptions, the observation layout, the RNG states and the progress of a run.
 ///
 /// Format: a text line "ASL-RL-CHECKPOINT 1", a line "<header bytes> <payload bytes>
-/// <header crc32> <payload crc32>", a JSON header (options, progress, rng, tensor index) and a
-/// payload of little-endian float32 tensor data. Written atomically (temp file + rename), so a
-/// crash never leaves a half-written checkpoint; the CRC-32s catch a damaged file.
+/// <header crc32> <payload crc32>", a JSON header (options, progress, rng, transfer report, tensor
+/// index) and a payload of little-endian float32 tensor data. Written atomically (temp file +
+/// rename), so a crash never leaves a half-written checkpoint; the CRC-32s catch a damaged file.
 
 namespace asl::rl {
 
@@ -34,26 +34,6 @@ struct TrainingProgress {
   double elapsed_s = 0.0;  ///< wall-clock training time so far
 };
 
-/// The whole content of a checkpoint file.
-struct Checkpoint {
-  TrainerOptions options;
-  NetworkInput input;    ///< what the network was built for (after frame stacking)
-  int env_channels = 3;  ///< channels of one Env frame (input.channels / frame_stack)
-  TrainingProgress progress;
-  std::string trainer_rng;            ///< std::mt19937_64 state as text (operator<<)
-  std::vector<std::string> env_rngs;  ///< one per env, the episode-seed generators
-  std::vector<NamedTensor> tensors;   ///< "net.*" weights and "adam.*" optimiser state
-};
-
-/// Writes `checkpoint` atomically to `path`.
-/// @throws InputError naming the path when the folder is missing or not writable.
-void SaveCheckpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
-
-/// Reads a checkpoint.
-/// @throws InputError "<path>: ..." when the file is missing, not a checkpoint, truncated,
-/// fails its checksum, or its header is malformed.
-Checkpoint LoadCheckpoint(const std::filesystem::path& path);
-
 /// What a transfer copied: tensors of the target network whose name and shape matched a tensor
 /// of the source checkpoint were copied, all others kept their fresh initialisation. A source
 /// with fewer stacked frames than the target gives its first convolution's weights to the
@@ -67,6 +47,29 @@ struct TransferReport {
   std::vector<std::string> skipped_names;   ///< with the reason, e.g. "net.actor.0.weight (shape)"
   std::vector<std::string> inflated_names;  ///< copied onto the newest of more stacked frames
 };
+
+/// The whole content of a checkpoint file.
+struct Checkpoint {
+  TrainerOptions options;
+  NetworkInput input;    ///< what the network was built for (after frame stacking)
+  int env_channels = 3;  ///< channels of one Env frame (input.channels / frame_stack)
+  TrainingProgress progress;
+  std::string trainer_rng;            ///< std::mt19937_64 state as text (operator<<)
+  std::vector<std::string> env_rngs;  ///< one per env, the episode-seed generators
+  std::vector<NamedTensor> tensors;   ///< "net.*" weights and "adam.*" optimiser state
+  /// What the run's transfer copied when it started (all zero when it did not fine-tune), kept
+  /// so that a resumed fine-tuning still reports it. Older files without it read as zero.
+  TransferReport transfer;
+};
+
+/// Writes `checkpoint` atomically to `path`.
+/// @throws InputError naming the path when the folder is missing or not writable.
+void SaveCheckpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
+
+/// Reads a checkpoint.
+/// @throws InputError "<path>: ..." when the file is missing, not a checkpoint, truncated,
+/// fails its checksum, or its header is malformed.
+Checkpoint LoadCheckpoint(const std::filesystem::path& path);
 
 /// The image frames of a transfer's source and target networks (see TransferReport).
 struct TransferFrames {
