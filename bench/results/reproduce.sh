@@ -123,7 +123,7 @@ for stage in "${stages[@]}"; do
       for algo in rppo ppo; do
         keep_checkpoints simple-$algo-2m 990 1480 &
         snapshot=$!
-        train simple-$algo-2m train --world "$worlds/simple.json" --algo $algo "${obs[@]}" --steps $budget_steps --seed 1
+        train simple-$algo-2m train --world "$worlds/simple.json" --algo $algo "${obs[@]}" --steps $budget_steps --seed 1 --actor-threads 1 --learner-threads 1
         wait $snapshot
         for ckpt in checkpoint_u990 checkpoint_u1480 checkpoint; do
           "$asl" eval --policy "$out/simple-$algo-2m/$ckpt.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_simple-$algo-2m_$ckpt.json"
