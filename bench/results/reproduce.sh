@@ -21,7 +21,9 @@
 # figures' D3QN curve) and transfer-stack (complex.json with three stacked frames: fine-tuned
 # from a one-frame simple-world RPPO it trains first vs from scratch, and that source
 # fine-tuned with one frame; 2M steps each, ~2 hours on 2 cores) and transfer-stack-4m (after
-# transfer-stack: its three-frame pair with 4M-step budgets, ~2 hours) are run only when named.
+# transfer-stack: its three-frame pair with 4M-step budgets, ~2 hours) and transfer-penalty
+# (after transfer-stack: its one-frame pair with r_c -20 for both runs, ~50 minutes) are run
+# only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -195,6 +197,20 @@ for stage in "${stages[@]}"; do
         "$figures" curves --out "$out/transfer_stack3_4m_$y.png" --title "complex.json, 3 frames, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/stack-ft3-4m=fine-tuned, 3 frames" "$out/stack-scratch3-4m=from scratch, 3 frames"
       done ;;
+    transfer-penalty)
+      # transfer-stack's one-frame control pair with a doubled collision penalty for both
+      # runs (r_c -20): its source fine-tuned against RPPO from scratch, 2M-step budgets, side
+      # by side, one actor and one learner thread each; every 245th update's checkpoint and
+      # the final one evaluated twice
+      train penalty-ft finetune --from "$out/stack-source/checkpoint.ckpt" --collision-reward -20 --steps 2000000 "${stack_pair[@]}" &
+      ft=$!
+      train penalty-scratch train --algo rppo "${obs[@]}" --collision-reward -20 --steps 2000000 "${stack_pair[@]}"
+      wait $ft
+      evaluate_kept_twice "$worlds/complex.json" penalty-ft penalty-scratch
+      "$figures" curves --out "$out/transfer_penalty_return.png" --title "complex.json, r_c = -20 for both: fine-tuned from simple.json vs from scratch, 2M steps" --y return --window 200 \
+        "$out/penalty-ft=fine-tuned, r_c -20" "$out/penalty-scratch=from scratch, r_c -20"
+      "$figures" curves --out "$out/transfer_penalty_collision.png" --title "complex.json, r_c = -20 for both: fine-tuned from simple.json vs from scratch, 2M steps" --y collision --window 200 \
+        "$out/penalty-ft=fine-tuned, r_c -20" "$out/penalty-scratch=from scratch, r_c -20" "$out/stack-ft1=fine-tuned, r_c -10 (transfer-stack's control)" ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
       # its RPPO from scratch; every 245th update's checkpoint kept and evaluated on the 100
