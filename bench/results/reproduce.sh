@@ -21,9 +21,10 @@
 # figures' D3QN curve) and transfer-stack (complex.json with three stacked frames: fine-tuned
 # from a one-frame simple-world RPPO it trains first vs from scratch, and that source
 # fine-tuned with one frame; 2M steps each, ~2 hours on 2 cores) and transfer-stack-4m (after
-# transfer-stack: its three-frame pair with 4M-step budgets, ~2 hours) and transfer-penalty
-# (after transfer-stack: its one-frame pair with r_c -20 for both runs, ~50 minutes) are run
-# only when named.
+# transfer-stack: its three-frame pair with 4M-step budgets, ~2 hours), transfer-penalty
+# (after transfer-stack: its one-frame pair with r_c -20 for both runs, ~50 minutes) and
+# transfer-seed2 (after transfer-stack: transfer-4m's pair on training seed 2, fine-tuned
+# from transfer-stack's source, ~1 h 40 min) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -49,8 +50,10 @@ budget_steps=2000000  # the 30-minute budget of issue 5 at the quiet-machine rat
 # that every Table 2 evaluation scores with, given explicitly since eval takes the run's own
 loops_train="--spin-window 30 --spin-extent 4 --spin-reward -0.5"
 loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
-# what every complex.json run of transfer-stack and transfer-stack-4m shares
-stack_pair=(--world "$worlds/complex.json" --action-bound 1 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245)
+# what every complex.json run of transfer-stack, transfer-stack-4m, transfer-penalty and
+# transfer-seed2 shares, and (stack_pair) the seed of all but the last
+pair_flags=(--world "$worlds/complex.json" --action-bound 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245)
+stack_pair=("${pair_flags[@]}" --seed 1)
 
 keep_checkpoints() {  # keep_checkpoints RUN UPDATE...: copies the checkpoint written at each UPDATE
   local run=$1; shift
@@ -211,6 +214,19 @@ for stage in "${stages[@]}"; do
         "$out/penalty-ft=fine-tuned, r_c -20" "$out/penalty-scratch=from scratch, r_c -20"
       "$figures" curves --out "$out/transfer_penalty_collision.png" --title "complex.json, r_c = -20 for both: fine-tuned from simple.json vs from scratch, 2M steps" --y collision --window 200 \
         "$out/penalty-ft=fine-tuned, r_c -20" "$out/penalty-scratch=from scratch, r_c -20" "$out/stack-ft1=fine-tuned, r_c -10 (transfer-stack's control)" ;;
+    transfer-seed2)
+      # transfer-4m's one-frame pair with its 4M-step budgets on training seed 2, fine-tuned
+      # from transfer-stack's source; side by side, one actor and one learner thread each,
+      # every 245th update's checkpoint and the final one evaluated twice
+      train seed2-ft-4m finetune --from "$out/stack-source/checkpoint.ckpt" --steps 4000000 "${pair_flags[@]}" --seed 2 &
+      ft=$!
+      train seed2-scratch-4m train --algo rppo "${obs[@]}" --steps 4000000 "${pair_flags[@]}" --seed 2
+      wait $ft
+      evaluate_kept_twice "$worlds/complex.json" seed2-ft-4m seed2-scratch-4m
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_seed2_$y.png" --title "complex.json, training seed 2, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+          "$out/seed2-ft-4m=fine-tuned" "$out/seed2-scratch-4m=from scratch"
+      done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
       # its RPPO from scratch; every 245th update's checkpoint kept and evaluated on the 100
