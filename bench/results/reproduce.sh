@@ -182,6 +182,7 @@ for stage in "${stages[@]}"; do
       train stack-ft3 finetune --from "$out/stack-source/checkpoint.ckpt" --frame-stack 3 --steps 2000000 "${stack_pair[@]}"
       wait $lane_b
       "$asl" eval --policy "$out/stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_stack-source.json"
+      evaluate_twice "$out/stack-source/checkpoint.ckpt" "$worlds/complex.json" stack-source-complex  # zero-shot
       evaluate_kept_twice "$worlds/complex.json" stack-ft3 stack-scratch3 stack-ft1
       for y in return collision; do
         "$figures" curves --out "$out/transfer_stack3_$y.png" --title "complex.json: fine-tuned from simple.json vs from scratch, 2M steps" --y $y --window 200 \
