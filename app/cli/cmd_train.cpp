@@ -231,7 +231,9 @@ int RunTraining(Arguments& arguments, bool finetune) {
     }
     if (finetune && trainer.transfer_report().copied > 0) {
       const rl::TransferReport& report = trainer.transfer_report();
-      std::fprintf(stderr, "transfer: %d tensors copied, %d kept as initialised\n", report.copied,
+      // a resumed run copied them at its first start (the checkpoint keeps the report)
+      std::fprintf(stderr, "transfer%s: %d tensors copied, %d kept as initialised\n",
+                   trainer.resumed() ? " (at the run's first start)" : "", report.copied,
                    report.skipped);
       for (const std::string& name : report.inflated_names) {
         std::fprintf(stderr,

@@ -242,6 +242,17 @@ TEST(CliTest, FinetuneOntoMoreFramesInflatesTheFirstConvolution) {
   // and a resume keeps the run's frames
   ExpectRejected({"finetune", "--out", "run", "--resume", "--frame-stack", "2", "--steps", "512"},
                  HasSubstr("was started with --frame-stack 3; drop --frame-stack"), dir);
+  // and reports what the first start copied
+  const Result resumed = RunAsl({"finetune", "--out", "run", "--resume", "--steps", "512",
+                                 "--actor-threads", "1", "--learner-threads", "1", "--json"},
+                                dir.path());
+  ASSERT_TRUE(resumed.exited);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const nlohmann::json again = nlohmann::json::parse(resumed.out);
+  EXPECT_TRUE(again.at("resumed").get<bool>());
+  EXPECT_EQ(again.at("transfer_copied"), out.at("transfer_copied"));
+  EXPECT_GT(again.at("transfer_copied").get<int>(), 0);
+  EXPECT_EQ(again.at("transfer_inflated"), nlohmann::json::array({"net.conv1.weight"}));
 }
 
 TEST(CliTest, MissingInputFiles) {
