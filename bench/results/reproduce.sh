@@ -85,6 +85,16 @@ evaluate_kept_twice() {  # evaluate_kept_twice WORLD RUN...: evaluate_twice on e
   done
 }
 
+transfer_pair() {  # transfer_pair FT_RUN SCRATCH_RUN FLAG...: stack-source fine-tuned (FT_RUN) beside RPPO from scratch (SCRATCH_RUN) on the same FLAGs, then evaluate_kept_twice on complex.json
+  local ft_run=$1 scratch_run=$2 ft
+  shift 2
+  train "$ft_run" finetune --from "$out/stack-source/checkpoint.ckpt" "$@" &
+  ft=$!
+  train "$scratch_run" train --algo rppo "${obs[@]}" "$@"
+  wait $ft
+  evaluate_kept_twice "$worlds/complex.json" "$ft_run" "$scratch_run"
+}
+
 table2_lane() {  # table2_lane PREFIX "TRAIN_FLAGS" "EVAL_FLAGS" ALGO-SEED...: Table 2 runs, one after the other
   local prefix=$1 flags=$2 eval_flags=$3 job algo seed run
   shift 3
@@ -192,11 +202,7 @@ for stage in "${stages[@]}"; do
       # transfer-stack's three-frame pair again with 4M-step budgets (the schedules decay over
       # 4M steps), fine-tuned from transfer-stack's source; side by side, one actor and one
       # learner thread each, every 245th update's checkpoint and the final one evaluated twice
-      train stack-ft3-4m finetune --from "$out/stack-source/checkpoint.ckpt" --frame-stack 3 --steps 4000000 "${stack_pair[@]}" &
-      ft=$!
-      train stack-scratch3-4m train --algo rppo "${obs[@]}" --frame-stack 3 --steps 4000000 "${stack_pair[@]}"
-      wait $ft
-      evaluate_kept_twice "$worlds/complex.json" stack-ft3-4m stack-scratch3-4m
+      transfer_pair stack-ft3-4m stack-scratch3-4m --frame-stack 3 --steps 4000000 "${stack_pair[@]}"
       for y in return collision; do
         "$figures" curves --out "$out/transfer_stack3_4m_$y.png" --title "complex.json, 3 frames, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/stack-ft3-4m=fine-tuned, 3 frames" "$out/stack-scratch3-4m=from scratch, 3 frames"
@@ -206,11 +212,7 @@ for stage in "${stages[@]}"; do
       # runs (r_c -20): its source fine-tuned against RPPO from scratch, 2M-step budgets, side
       # by side, one actor and one learner thread each; every 245th update's checkpoint and
       # the final one evaluated twice
-      train penalty-ft finetune --from "$out/stack-source/checkpoint.ckpt" --collision-reward -20 --steps 2000000 "${stack_pair[@]}" &
-      ft=$!
-      train penalty-scratch train --algo rppo "${obs[@]}" --collision-reward -20 --steps 2000000 "${stack_pair[@]}"
-      wait $ft
-      evaluate_kept_twice "$worlds/complex.json" penalty-ft penalty-scratch
+      transfer_pair penalty-ft penalty-scratch --collision-reward -20 --steps 2000000 "${stack_pair[@]}"
       "$figures" curves --out "$out/transfer_penalty_return.png" --title "complex.json, r_c = -20 for both: fine-tuned from simple.json vs from scratch, 2M steps" --y return --window 200 \
         "$out/penalty-ft=fine-tuned, r_c -20" "$out/penalty-scratch=from scratch, r_c -20"
       "$figures" curves --out "$out/transfer_penalty_collision.png" --title "complex.json, r_c = -20 for both: fine-tuned from simple.json vs from scratch, 2M steps" --y collision --window 200 \
@@ -219,11 +221,7 @@ for stage in "${stages[@]}"; do
       # transfer-4m's one-frame pair with its 4M-step budgets on training seed 2, fine-tuned
       # from transfer-stack's source; side by side, one actor and one learner thread each,
       # every 245th update's checkpoint and the final one evaluated twice
-      train seed2-ft-4m finetune --from "$out/stack-source/checkpoint.ckpt" --steps 4000000 "${pair_flags[@]}" --seed 2 &
-      ft=$!
-      train seed2-scratch-4m train --algo rppo "${obs[@]}" --steps 4000000 "${pair_flags[@]}" --seed 2
-      wait $ft
-      evaluate_kept_twice "$worlds/complex.json" seed2-ft-4m seed2-scratch-4m
+      transfer_pair seed2-ft-4m seed2-scratch-4m --steps 4000000 "${pair_flags[@]}" --seed 2
       for y in return collision; do
         "$figures" curves --out "$out/transfer_seed2_$y.png" --title "complex.json, training seed 2, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/seed2-ft-4m=fine-tuned" "$out/seed2-scratch-4m=from scratch"
