@@ -323,10 +323,10 @@ TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
   target.run_dir = target_dir.string();
   target.transfer.source_checkpoint = source_file.string();
   target.transfer.freeze_trunk_updates = 2;
+  const BrightTargetOptions task{
+      .channels = 3, .height = 36, .width = 48, .state_size = 2, .max_steps = 30};
   std::vector<bool> frozen;
-  Trainer trainer(target,
-                  Factory(BrightTargetOptions{
-                      .channels = 3, .height = 36, .width = 48, .state_size = 2, .max_steps = 30}),
+  Trainer trainer(target, Factory(task),
                   {.on_episode = {},
                    .on_update = [&](const UpdateStats& u) { frozen.push_back(u.trunk_frozen); },
                    .on_gradient_step = {}});
@@ -339,9 +339,7 @@ TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
   TrainerOptions resume = target;
   resume.resume = true;
   resume.total_steps = SmallRun(3).total_steps;
-  Trainer resumed(resume,
-                  Factory(BrightTargetOptions{
-                      .channels = 3, .height = 36, .width = 48, .state_size = 2, .max_steps = 30}));
+  Trainer resumed(resume, Factory(task));
   EXPECT_TRUE(resumed.resumed());
   EXPECT_EQ(resumed.transfer_report().copied, trainer.transfer_report().copied);
   EXPECT_EQ(resumed.transfer_report().skipped, 0);
