@@ -23,8 +23,9 @@
 # fine-tuned with one frame; 2M steps each, ~2 hours on 2 cores) and transfer-stack-4m (after
 # transfer-stack: its three-frame pair with 4M-step budgets, ~2 hours), transfer-penalty
 # (after transfer-stack: its one-frame pair with r_c -20 for both runs, ~50 minutes) and
-# transfer-seed2 (after transfer-stack: transfer-4m's pair on training seed 2, fine-tuned
-# from transfer-stack's source, ~1 h 40 min) are run only when named.
+# transfer-seed2 and transfer-seed3 (after transfer-stack: transfer-4m's pair on training
+# seed 2 or 3, fine-tuned from transfer-stack's source, ~1 h 40 min each) are run only when
+# named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -50,8 +51,8 @@ budget_steps=2000000  # the 30-minute budget of issue 5 at the quiet-machine rat
 # that every Table 2 evaluation scores with, given explicitly since eval takes the run's own
 loops_train="--spin-window 30 --spin-extent 4 --spin-reward -0.5"
 loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
-# what every complex.json run of transfer-stack, transfer-stack-4m, transfer-penalty and
-# transfer-seed2 shares, and (stack_pair) the seed of all but the last
+# what every complex.json run of transfer-stack, transfer-stack-4m, transfer-penalty,
+# transfer-seed2 and transfer-seed3 shares, and (stack_pair) the seed of all but the last
 pair_flags=(--world "$worlds/complex.json" --action-bound 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245)
 stack_pair=("${pair_flags[@]}" --seed 1)
 
@@ -217,14 +218,15 @@ for stage in "${stages[@]}"; do
         "$out/penalty-ft=fine-tuned, r_c -20" "$out/penalty-scratch=from scratch, r_c -20"
       "$figures" curves --out "$out/transfer_penalty_collision.png" --title "complex.json, r_c = -20 for both: fine-tuned from simple.json vs from scratch, 2M steps" --y collision --window 200 \
         "$out/penalty-ft=fine-tuned, r_c -20" "$out/penalty-scratch=from scratch, r_c -20" "$out/stack-ft1=fine-tuned, r_c -10 (transfer-stack's control)" ;;
-    transfer-seed2)
-      # transfer-4m's one-frame pair with its 4M-step budgets on training seed 2, fine-tuned
-      # from transfer-stack's source; side by side, one actor and one learner thread each,
-      # every 245th update's checkpoint and the final one evaluated twice
-      transfer_pair seed2-ft-4m seed2-scratch-4m --steps 4000000 "${pair_flags[@]}" --seed 2
+    transfer-seed2 | transfer-seed3)
+      # transfer-4m's one-frame pair with its 4M-step budgets on training seed 2 or 3,
+      # fine-tuned from transfer-stack's source; side by side, one actor and one learner thread
+      # each, every 245th update's checkpoint and the final one evaluated twice
+      seed=${stage#transfer-seed}
+      transfer_pair "seed$seed-ft-4m" "seed$seed-scratch-4m" --steps 4000000 "${pair_flags[@]}" --seed "$seed"
       for y in return collision; do
-        "$figures" curves --out "$out/transfer_seed2_$y.png" --title "complex.json, training seed 2, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
-          "$out/seed2-ft-4m=fine-tuned" "$out/seed2-scratch-4m=from scratch"
+        "$figures" curves --out "$out/transfer_seed${seed}_$y.png" --title "complex.json, training seed $seed, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+          "$out/seed$seed-ft-4m=fine-tuned" "$out/seed$seed-scratch-4m=from scratch"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
