@@ -11,6 +11,8 @@ const char* const kEnvFlagsUsage =
     "  --depth                  RGB-D observations (4 channels) instead of RGB\n"
     "  --state                  add the last (v, omega) to the observation\n"
     "  --camera WxH             policy camera resolution (default 80x60)\n"
+    "  --camera-fov H[xV]       camera field of view in degrees, horizontal [x vertical]\n"
+    "                           (default the Kinect's 57x43; H alone keeps V)\n"
     "  --max-steps N            MAX_T, steps per episode (default 500)\n"
     "  --spin-window S          simple rotation: the window of the detector (s, default 10)\n"
     "  --spin-extent M          simple rotation: the robot stayed within M m (default 1)\n"
@@ -41,6 +43,23 @@ void ReadEnvFlags(Arguments& arguments, rl::ExplorationEnvOptions& options) {
     }
     options.camera.width = width;
     options.camera.height = height;
+  }
+  if (const auto fov = arguments.Optional("--camera-fov")) {
+    double horizontal = 0.0, vertical = options.camera.vertical_fov_deg;
+    char separator = 0, rest = 0;
+    const int read =
+        std::sscanf(fov->c_str(), "%lf%c%lf%c", &horizontal, &separator, &vertical, &rest);
+    const bool well_formed = read == 1 || (read == 3 && separator == 'x');
+    if (!well_formed ||
+        !(horizontal >= rl::kMinCameraFovDeg && horizontal <= rl::kMaxCameraFovDeg) ||
+        !(vertical >= rl::kMinCameraFovDeg && vertical <= rl::kMaxCameraFovDeg)) {
+      throw InputError("asl " + arguments.command() +
+                       ": --camera-fov must be H or HxV in degrees, each in [10, 170], e.g. 87 or "
+                       "87x58 (got '" +
+                       *fov + "')");
+    }
+    options.camera.horizontal_fov_deg = horizontal;
+    options.camera.vertical_fov_deg = vertical;
   }
   const long long max_steps = arguments.Integer("--max-steps", options.max_steps);
   if (max_steps < 1 || max_steps > 100000) {

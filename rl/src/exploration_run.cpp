@@ -24,6 +24,8 @@ nlohmann::json EnvOptionsToJson(const ExplorationEnvOptions& options) {
       {"control_period_s", options.simulator.control_period_s},
       {"camera_width", options.camera.width},
       {"camera_height", options.camera.height},
+      {"camera_horizontal_fov_deg", options.camera.horizontal_fov_deg},
+      {"camera_vertical_fov_deg", options.camera.vertical_fov_deg},
       {"depth_noise_stddev_m", options.camera.depth_noise_stddev_m},
       {"color_noise_stddev", options.camera.color_noise_stddev},
       {"use_depth", options.use_depth},
@@ -56,6 +58,11 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
       object.Number("control_period_s", options.simulator.control_period_s);
   options.camera.width = static_cast<int>(object.Integer("camera_width", options.camera.width));
   options.camera.height = static_cast<int>(object.Integer("camera_height", options.camera.height));
+  // run folders written before the field of view was configurable had the Kinect's
+  options.camera.horizontal_fov_deg =
+      object.Number("camera_horizontal_fov_deg", options.camera.horizontal_fov_deg);
+  options.camera.vertical_fov_deg =
+      object.Number("camera_vertical_fov_deg", options.camera.vertical_fov_deg);
   options.camera.depth_noise_stddev_m =
       object.Number("depth_noise_stddev_m", options.camera.depth_noise_stddev_m);
   options.camera.color_noise_stddev =
@@ -86,6 +93,13 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
   object.Finish();
   if (options.camera.width < 8 || options.camera.height < 8) {
     object.Fail("camera_width", "the camera needs at least 8 x 8 pixels");
+  }
+  for (const auto& [key, degrees] :
+       {std::pair{"camera_horizontal_fov_deg", options.camera.horizontal_fov_deg},
+        std::pair{"camera_vertical_fov_deg", options.camera.vertical_fov_deg}}) {
+    if (!(degrees >= kMinCameraFovDeg && degrees <= kMaxCameraFovDeg)) {
+      object.Fail(key, "must be in [10, 170] degrees (the Kinect's: 57 x 43)");
+    }
   }
   if (options.max_steps < 1) object.Fail("max_steps", "must be >= 1");
   if (!(options.reward.collision_reward <= 0.0)) {

@@ -205,6 +205,11 @@ TEST(CliTest, MalformedFlags) {
   ExpectRejected(
       {"train", "--world", world, "--steps", "1000", "--out", "run", "--collision-reward", "5"},
       HasSubstr("--collision-reward must be a number <= 0"), dir);
+  for (const char* fov : {"200", "87y58", "87x5", "wide", "87x58x1"}) {
+    ExpectRejected(
+        {"train", "--world", world, "--steps", "1000", "--out", "run", "--camera-fov", fov},
+        HasSubstr("--camera-fov must be H or HxV in degrees"), dir);
+  }
 }
 
 TEST(CliTest, CollisionRewardFlagIsTheRunsAndAResumeKeepsIt) {
@@ -220,6 +225,31 @@ TEST(CliTest, CollisionRewardFlagIsTheRunsAndAResumeKeepsIt) {
   ExpectRejected(
       {"train", "--out", "run", "--resume", "--collision-reward", "-10", "--steps", "512"},
       HasSubstr("the environment flags differ"), dir);
+}
+
+TEST(CliTest, CameraFieldOfViewIsTheRunsAndAFineTuningKeepsIt) {
+  const TempDir dir;
+  const Result r = RunAsl(
+      {"train", "--world", kSimpleWorld.string(), "--camera-fov", "87x58", "--envs", "2", "--steps",
+       "256", "--actor-threads", "1", "--learner-threads", "1", "--out", "run", "--json"},
+      dir.path());
+  ASSERT_TRUE(r.exited);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json run = nlohmann::json::parse(asl::ReadFile(dir.path() / "run" / "run.json"));
+  EXPECT_EQ(run.at("env").at("camera_horizontal_fov_deg").get<double>(), 87.0);
+  EXPECT_EQ(run.at("env").at("camera_vertical_fov_deg").get<double>(), 58.0);
+  ExpectRejected({"train", "--out", "run", "--resume", "--camera-fov", "57", "--steps", "512"},
+                 HasSubstr("the environment flags differ"), dir);
+  // a fine-tuning sees through its source's camera
+  const Result ft = RunAsl(
+      {"finetune", "--from", "run/checkpoint.ckpt", "--world", kSimpleWorld.string(), "--envs", "2",
+       "--steps", "256", "--actor-threads", "1", "--learner-threads", "1", "--out", "ft"},
+      dir.path());
+  ASSERT_TRUE(ft.exited);
+  ASSERT_EQ(ft.exit_code, 0) << ft.err;
+  const nlohmann::json ft_run =
+      nlohmann::json::parse(asl::ReadFile(dir.path() / "ft" / "run.json"));
+  EXPECT_EQ(ft_run.at("env").at("camera_horizontal_fov_deg").get<double>(), 87.0);
 }
 
 TEST(CliTest, FinetuneOntoMoreFramesInflatesTheFirstConvolution) {

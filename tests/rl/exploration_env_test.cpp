@@ -133,6 +133,40 @@ TEST_F(ExplorationEnvTest, ACollisionNamesTheMovingObstacleAndTheSideItCameFrom)
   EXPECT_NEAR(result.info.collision_bearing_deg, 90.0, 35.0);
 }
 
+TEST_F(ExplorationEnvTest, TheCameraSeesAsWideAsItsFieldOfView) {
+  // A 0.3 m pillar 2 m away at 37° to the left spans 33-41°: outside the Kinect's ±28.5°
+  // (57° horizontal field of view), inside ±43.5° of an 87° camera.
+  const double bearing = 37.0 * M_PI / 180.0;
+  sim::WorldSpec room = EmptyRoom({0, 0, 0});
+  sim::WorldSpec with_pillar = room;
+  sim::Obstacle pillar;
+  pillar.shape.box_size_m = {0.3, 0.3, 1.0};
+  pillar.pose = {2.0 * std::cos(bearing), 2.0 * std::sin(bearing), 0.0};
+  with_pillar.obstacles.push_back(pillar);
+  for (const double fov_deg : {57.0, 87.0}) {
+    ExplorationEnvOptions options;
+    options.use_depth = true;
+    options.camera.horizontal_fov_deg = fov_deg;
+    ExplorationEnv empty_env(room, robot_, options);
+    ExplorationEnv pillar_env(with_pillar, robot_, options);
+    Observation empty_obs, pillar_obs;
+    empty_obs.Resize(empty_env.observation_spec());
+    pillar_obs.Resize(pillar_env.observation_spec());
+    empty_env.Reset(1, empty_obs);
+    pillar_env.Reset(1, pillar_obs);
+    int changed = 0;
+    for (size_t i = 0; i < empty_obs.image.size(); ++i) {
+      changed += std::abs(empty_obs.image[i] - pillar_obs.image[i]) > 1e-3f;
+    }
+    if (fov_deg == 57.0) {
+      EXPECT_EQ(changed, 0) << "the pillar is outside the Kinect's view";
+    } else {
+      // it covers ~8° of 87° in width (~7 of 80 columns) and about half the image's height
+      EXPECT_GT(changed, 100) << "the pillar is inside an 87° view";
+    }
+  }
+}
+
 TEST_F(ExplorationEnvTest, CirclingIsPenalisedAndTheTimeLimitTruncates) {
   ExplorationEnv env(EmptyRoom({0, 0, 0}), robot_, {});
   Observation obs;

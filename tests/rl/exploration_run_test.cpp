@@ -48,6 +48,8 @@ ExplorationRun NonDefaultRun() {
   run.env.simulator.control_period_s = 0.2;
   run.env.camera.width = 64;
   run.env.camera.height = 48;
+  run.env.camera.horizontal_fov_deg = 87.0;
+  run.env.camera.vertical_fov_deg = 58.0;
   run.env.camera.depth_noise_stddev_m = 0.015;
   run.env.camera.color_noise_stddev = 3.5;
   run.env.use_depth = true;
@@ -75,6 +77,7 @@ TEST(ExplorationRunTest, RunJsonRoundTripsEverythingAResumeNeeds) {
   // spot checks that the comparison above is not between two defaults
   EXPECT_EQ(loaded.env.simulator.drive_model, sim::DriveModel::kWheeled);
   EXPECT_EQ(loaded.env.camera.width, 64);
+  EXPECT_DOUBLE_EQ(loaded.env.camera.horizontal_fov_deg, 87.0);
   EXPECT_TRUE(loaded.env.use_depth);
   EXPECT_EQ(loaded.env.max_steps, 321);
   EXPECT_DOUBLE_EQ(loaded.env.simulator.odometry_noise.rotation_per_rad, 0.07);
@@ -103,6 +106,27 @@ TEST(ExplorationRunTest, ARunJsonWithoutTheSpinDetectorKeysGetsTheDefaults) {
   const ExplorationRun loaded = LoadExplorationRun(dir);
   EXPECT_DOUBLE_EQ(loaded.env.reward.spin.window_s, SpinDetectorOptions{}.window_s);
   EXPECT_DOUBLE_EQ(loaded.env.reward.spin.max_extent_m, SpinDetectorOptions{}.max_extent_m);
+}
+
+TEST(ExplorationRunTest, ARunJsonWithoutTheFieldOfViewKeysHasTheKinectsView) {
+  // run folders written before the field of view was configurable were trained with it
+  const std::filesystem::path dir = FreshDir("old_camera");
+  nlohmann::json json = DefaultRunJson();
+  for (const char* key : {"camera_horizontal_fov_deg", "camera_vertical_fov_deg"}) {
+    ASSERT_EQ(json["env"].erase(key), 1u) << key;
+  }
+  WriteFileAtomically(dir / ExplorationRun::kFileName, json.dump());
+  const ExplorationRun loaded = LoadExplorationRun(dir);
+  EXPECT_DOUBLE_EQ(loaded.env.camera.horizontal_fov_deg, 57.0);
+  EXPECT_DOUBLE_EQ(loaded.env.camera.vertical_fov_deg, 43.0);
+}
+
+TEST(ExplorationRunTest, AFieldOfViewOutOfRangeIsAnErrorNamingTheKey) {
+  nlohmann::json json = DefaultRunJson();
+  json["env"]["camera_horizontal_fov_deg"] = 180.0;
+  const std::string message = LoadError(json, "bad_fov");
+  EXPECT_NE(message.find("camera_horizontal_fov_deg"), std::string::npos) << message;
+  EXPECT_NE(message.find("[10, 170]"), std::string::npos) << message;
 }
 
 TEST(ExplorationRunTest, ANonPositiveSpinExtentIsAnErrorNamingTheKey) {

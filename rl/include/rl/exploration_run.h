@@ -24,12 +24,18 @@ struct ExplorationRun {
   static constexpr const char* kFileName = "run.json";
 };
 
+/// The range a run accepts for the camera's horizontal and vertical fields of view (degrees):
+/// wide enough for fisheye-like experiments, narrow enough that the pinhole model still holds.
+inline constexpr double kMinCameraFovDeg = 10.0;
+inline constexpr double kMaxCameraFovDeg = 170.0;
+
 /// "planar" / "wheeled". @throws InputError listing the valid names.
 sim::DriveModel ParseDriveModel(const std::string& name);
 std::string ToString(sim::DriveModel model);
 
-/// The env options a run file stores: drive model, control period, camera resolution and
-/// noise, depth and state, MAX_T, reward constants. (Everything else keeps its default.)
+/// The env options a run file stores: drive model, control period, camera resolution, fields
+/// of view and noise, depth and state, MAX_T, reward constants. (Everything else keeps its
+/// default.)
 nlohmann::json EnvOptionsToJson(const ExplorationEnvOptions& options);
 /// Strict inverse: unknown keys are errors. @throws InputError "<source>: <path>: ...".
 ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::string& source);
