@@ -24,8 +24,9 @@
 # transfer-stack: its three-frame pair with 4M-step budgets, ~2 hours), transfer-penalty
 # (after transfer-stack: its one-frame pair with r_c -20 for both runs, ~50 minutes) and
 # transfer-seed2 and transfer-seed3 (after transfer-stack: transfer-4m's pair on training
-# seed 2 or 3, fine-tuned from transfer-stack's source, ~1 h 40 min each) are run only when
-# named.
+# seed 2 or 3, fine-tuned from transfer-stack's source, ~1 h 40 min each) and transfer-wide
+# (that pair with an 87-degree camera and its own simple-world source, ~2 h 30 min) are run
+# only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -52,7 +53,7 @@ budget_steps=2000000  # the 30-minute budget of issue 5 at the quiet-machine rat
 loops_train="--spin-window 30 --spin-extent 4 --spin-reward -0.5"
 loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
 # what every complex.json run of transfer-stack, transfer-stack-4m, transfer-penalty,
-# transfer-seed2 and transfer-seed3 shares, and (stack_pair) the seed of all but the last
+# transfer-seed2, transfer-seed3 and transfer-wide shares, and (stack_pair) the seed of all but the last
 pair_flags=(--world "$worlds/complex.json" --action-bound 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245)
 stack_pair=("${pair_flags[@]}" --seed 1)
 
@@ -227,6 +228,25 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/transfer_seed${seed}_$y.png" --title "complex.json, training seed $seed, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/seed$seed-ft-4m=fine-tuned" "$out/seed$seed-scratch-4m=from scratch"
+      done ;;
+    transfer-wide)
+      # transfer-4m's one-frame pair seen through a wider camera, 87 degrees horizontal (the
+      # Kinect's 57 misses the moving columns on a collision course): a simple-world RPPO
+      # source trained here with that camera (2M steps) beside RPPO from scratch on
+      # complex.json with it, then the source fine-tuned on complex.json (it keeps the
+      # source's camera); 4M-step budgets on complex.json, one actor and one learner thread
+      # per run, every 245th update's checkpoint and the final one evaluated twice
+      train wide-scratch-4m train --algo rppo "${obs[@]}" --camera-fov 87 --steps 4000000 "${stack_pair[@]}" &
+      lane_b=$!
+      train wide-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --camera-fov 87 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1
+      train wide-ft-4m finetune --from "$out/wide-source/checkpoint.ckpt" --steps 4000000 "${stack_pair[@]}"
+      wait $lane_b
+      "$asl" eval --policy "$out/wide-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_wide-source.json"
+      evaluate_twice "$out/wide-source/checkpoint.ckpt" "$worlds/complex.json" wide-source-complex  # zero-shot
+      evaluate_kept_twice "$worlds/complex.json" wide-ft-4m wide-scratch-4m
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_wide_$y.png" --title "complex.json, 87-degree camera, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+          "$out/wide-ft-4m=fine-tuned, 87 degrees" "$out/wide-scratch-4m=from scratch, 87 degrees"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
