@@ -137,6 +137,7 @@ int RunEval(Arguments& arguments) {
     PrintJson({{"policy", policy_path.string()},
                {"policy_trained", {{"updates", trained.updates}, {"env_steps", trained.env_steps}}},
                {"world", world_path},
+               {"env", rl::EnvOptionsToJson(env_options)},  // what the policy saw and earned
                {"stochastic", stochastic},
                {"episodes", per_episode},
                {"episode_count", results.size()},

@@ -3,6 +3,7 @@
 
 #include "app/cli/cli.h"
 #include "rl/checkpoint.h"
+#include "rl/exploration_run.h"
 
 namespace asl::cli {
 namespace {
@@ -38,6 +39,12 @@ int RunExportPolicy(Arguments& arguments) {
                      " holds no network tensors (net.*); is it a policy checkpoint?");
   }
   checkpoint.tensors = std::move(kept);
+  // the run's env travels with the policy (its camera above all), since run.json stays behind
+  const std::filesystem::path run_json = from.parent_path() / rl::ExplorationRun::kFileName;
+  const bool env_from_run = std::filesystem::exists(run_json);
+  if (env_from_run) {
+    checkpoint.env = rl::EnvOptionsToJson(rl::LoadExplorationRun(from.parent_path()).env);
+  }
   rl::SaveCheckpoint(out, checkpoint);
 
   const nlohmann::json summary = {
@@ -50,6 +57,9 @@ int RunExportPolicy(Arguments& arguments) {
       {"bytes", std::filesystem::file_size(out)},
       {"env_steps", checkpoint.progress.env_steps},
       {"updates", checkpoint.progress.updates},
+      {"env", env_from_run ? run_json.string()
+                           : (checkpoint.env.is_null() ? "none: the defaults, by the observations"
+                                                       : "kept from " + from.string())},
   };
   if (json_output) {
     PrintJson(summary);
@@ -66,9 +76,10 @@ int RunExportPolicy(Arguments& arguments) {
 const bool registered = RegisterCommand(
     {"export-policy", "write a checkpoint without its optimiser state (to ship a policy)",
      "asl export-policy --from CKPT --out FILE [--json]\n"
-     "  Keeps the network weights, the options, the observation layout and the progress;\n"
-     "  drops the Adam moments (a third of the size). The result drives `asl eval`, `asl\n"
-     "  explore` and the app, and is a valid --from for `asl finetune`; it cannot be resumed.",
+     "  Keeps the network weights, the options, the observation layout, the progress and\n"
+     "  the env of the run's run.json (camera, reward); drops the Adam moments (a third of\n"
+     "  the size). The result drives `asl eval`, `asl explore` and the app, and is a valid\n"
+     "  --from for `asl finetune`; it cannot be resumed.",
      RunExportPolicy});
 
 }  // namespace

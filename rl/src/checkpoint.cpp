@@ -43,7 +43,7 @@ void SaveCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
     tensors.push_back({{"name", t.name}, {"shape", t.shape}, {"offset", payload.size()}});
     payload.append(reinterpret_cast<const char*>(t.values.data()), t.values.size() * sizeof(float));
   }
-  const nlohmann::json header = {
+  nlohmann::json header = {
       {"options", ToJson(c.options)},
       {"input",
        {{"channels", c.input.channels},
@@ -65,6 +65,7 @@ void SaveCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
         {"inflated_names", c.transfer.inflated_names}}},
       {"tensors", tensors},
   };
+  if (!c.env.is_null()) header["env"] = c.env;
   const std::string header_text = header.dump();
   std::ostringstream file;
   file << kMagic << "\n"
@@ -138,6 +139,10 @@ Checkpoint LoadCheckpoint(const std::filesystem::path& path) {
     c.transfer.skipped_names = StringsAt(transfer, "skipped_names");
     c.transfer.inflated_names = StringsAt(transfer, "inflated_names");
     transfer.Finish();
+  }
+  if (top.Has("env")) {
+    c.env = top.Get("env").raw();
+    if (!c.env.is_object()) fail("\"env\" must be an object (the run's env options)");
   }
   JsonArray tensors = top.Array("tensors");
   for (size_t i = 0; i < tensors.size(); ++i) {

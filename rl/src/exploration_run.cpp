@@ -1,5 +1,7 @@
 #include "rl/exploration_run.h"
 
+#include <optional>
+
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/json_reader.h"
@@ -137,11 +139,28 @@ ExplorationRun LoadExplorationRun(const std::filesystem::path& run_dir) {
   return run;
 }
 
-ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,
-                                          const std::filesystem::path& checkpoint) {
+namespace {
+
+// The env a checkpoint's run stored: its run folder's run.json, else the checkpoint's own
+// copy (an exported policy), else nothing. `loaded` is the checkpoint when the caller has
+// read it already; otherwise it is read only when there is no run.json.
+std::optional<ExplorationEnvOptions> StoredEnvOptions(const std::filesystem::path& checkpoint,
+                                                      const Checkpoint* loaded) {
   const std::filesystem::path run_dir = checkpoint.parent_path();
   if (std::filesystem::exists(run_dir / ExplorationRun::kFileName)) {
     return LoadExplorationRun(run_dir).env;
+  }
+  const nlohmann::json env = loaded != nullptr ? loaded->env : LoadCheckpoint(checkpoint).env;
+  if (env.is_null()) return std::nullopt;
+  return EnvOptionsFromJson(env, checkpoint.string());
+}
+
+}  // namespace
+
+ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,
+                                          const std::filesystem::path& checkpoint) {
+  if (std::optional<ExplorationEnvOptions> stored = StoredEnvOptions(checkpoint, nullptr)) {
+    return *stored;
   }
   ExplorationEnvOptions options;
   const ObservationSpec spec = policy.env_spec();
@@ -156,9 +175,8 @@ void PrepareFineTune(const std::filesystem::path& source_checkpoint, Exploration
   const Checkpoint source = LoadCheckpoint(source_checkpoint);
   run.trainer.network = source.options.network;
   run.trainer.observation = source.options.observation;
-  const std::filesystem::path source_dir = source_checkpoint.parent_path();
-  if (std::filesystem::exists(source_dir / ExplorationRun::kFileName)) {
-    run.env = LoadExplorationRun(source_dir).env;
+  if (std::optional<ExplorationEnvOptions> stored = StoredEnvOptions(source_checkpoint, &source)) {
+    run.env = *stored;
   }
   run.env.use_depth = source.env_channels == 4;
   run.env.include_state = source.input.state_size > 0;

@@ -227,7 +227,7 @@ TEST(CliTest, CollisionRewardFlagIsTheRunsAndAResumeKeepsIt) {
       HasSubstr("the environment flags differ"), dir);
 }
 
-TEST(CliTest, CameraFieldOfViewIsTheRunsAndAFineTuningKeepsIt) {
+TEST(CliTest, CameraFieldOfViewIsTheRunsAndTravelsWithItsPolicy) {
   const TempDir dir;
   const Result r = RunAsl(
       {"train", "--world", kSimpleWorld.string(), "--camera-fov", "87x58", "--envs", "2", "--steps",
@@ -250,6 +250,32 @@ TEST(CliTest, CameraFieldOfViewIsTheRunsAndAFineTuningKeepsIt) {
   const nlohmann::json ft_run =
       nlohmann::json::parse(asl::ReadFile(dir.path() / "ft" / "run.json"));
   EXPECT_EQ(ft_run.at("env").at("camera_horizontal_fov_deg").get<double>(), 87.0);
+  // an exported policy, away from its run.json, carries the camera with it: eval sees through
+  // it, and so does a fine-tuning from it
+  const Result exported =
+      RunAsl({"export-policy", "--from", "run/checkpoint.ckpt", "--out", "policy.ckpt", "--json"},
+             dir.path());
+  ASSERT_TRUE(exported.exited);
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  const Result evaluated = RunAsl({"eval", "--policy", "policy.ckpt", "--world",
+                                   kSimpleWorld.string(), "--episodes", "1", "--json"},
+                                  dir.path());
+  ASSERT_TRUE(evaluated.exited);
+  ASSERT_EQ(evaluated.exit_code, 0) << evaluated.err;
+  const nlohmann::json eval_env = nlohmann::json::parse(evaluated.out).at("env");
+  EXPECT_EQ(eval_env.at("camera_horizontal_fov_deg").get<double>(), 87.0);
+  EXPECT_EQ(eval_env.at("camera_vertical_fov_deg").get<double>(), 58.0);
+  const Result from_exported =
+      RunAsl({"finetune", "--from", "policy.ckpt", "--world", kSimpleWorld.string(), "--envs", "2",
+              "--steps", "256", "--actor-threads", "1", "--learner-threads", "1", "--out", "ft2"},
+             dir.path());
+  ASSERT_TRUE(from_exported.exited);
+  ASSERT_EQ(from_exported.exit_code, 0) << from_exported.err;
+  EXPECT_EQ(nlohmann::json::parse(asl::ReadFile(dir.path() / "ft2" / "run.json"))
+                .at("env")
+                .at("camera_horizontal_fov_deg")
+                .get<double>(),
+            87.0);
 }
 
 TEST(CliTest, FinetuneOntoMoreFramesInflatesTheFirstConvolution) {

@@ -73,8 +73,10 @@ TEST(CheckpointTest, RoundTripGivesIdenticalOutputs) {
                       .copied_names = {"net.conv1.weight", "net.conv1.bias"},
                       .skipped_names = {"net.actor.0.weight (shape)"},
                       .inflated_names = {"net.conv1.weight"}};
+  written.env = {{"camera_horizontal_fov_deg", 87.0}, {"use_depth", true}};
   SaveCheckpoint(dir / "a.ckpt", written);
   const Checkpoint read = LoadCheckpoint(dir / "a.ckpt");
+  EXPECT_EQ(read.env, written.env);
   EXPECT_EQ(read.transfer.copied, 2);
   EXPECT_EQ(read.transfer.skipped, 1);
   EXPECT_EQ(read.transfer.copied_names, written.transfer.copied_names);
@@ -98,6 +100,11 @@ TEST(CheckpointTest, RoundTripGivesIdenticalOutputs) {
   EXPECT_EQ(mean_a, mean_b);
   EXPECT_EQ(value_a, value_b);
   EXPECT_EQ(b.log_std(), a.log_std());
+
+  // without an env (a training checkpoint) the file says nothing about it
+  Checkpoint no_env = MakeCheckpoint(a);
+  SaveCheckpoint(dir / "b.ckpt", no_env);
+  EXPECT_TRUE(LoadCheckpoint(dir / "b.ckpt").env.is_null());
 }
 
 TEST(CheckpointTest, MismatchingTensorIsNamed) {

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "rl/network.h"
 #include "rl/options.h"
 
@@ -60,6 +62,11 @@ struct Checkpoint {
   /// What the run's transfer copied when it started (all zero when it did not fine-tune), kept
   /// so that a resumed fine-tuning still reports it. Older files without it read as zero.
   TransferReport transfer;
+  /// The environment the policy acts in, as its run folder's run.json stores it (rl/
+  /// exploration_run.h, EnvOptionsToJson); null when the file does not say. `asl
+  /// export-policy` fills it in, so that a policy file away from its run folder still sees
+  /// through the camera it was trained with. Training checkpoints leave it to run.json.
+  nlohmann::json env;
 };
 
 /// Writes `checkpoint` atomically to `path`.
