@@ -22,6 +22,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/json_reader.h"
+#include "rl/exploration_run.h"
 
 namespace asl::app {
 namespace {
@@ -74,10 +75,15 @@ TrainSetup TrainSetup::Load(QSettings& settings) {
   setup.seed = settings.value("seed", setup.seed).toULongLong();
   setup.use_depth = settings.value("use_depth", setup.use_depth).toBool();
   setup.include_state = settings.value("include_state", setup.include_state).toBool();
+  setup.camera_fov_deg = settings.value("camera_fov_deg", setup.camera_fov_deg).toDouble();
   setup.run_folder = settings.value("run_folder", setup.run_folder).toString();
   settings.endGroup();
   if (!AvailableAlgorithms().contains(setup.algo)) setup.algo = TrainSetup{}.algo;
   if (setup.total_steps <= 0) setup.total_steps = TrainSetup{}.total_steps;
+  if (!(setup.camera_fov_deg >= rl::kMinCameraFovDeg &&
+        setup.camera_fov_deg <= rl::kMaxCameraFovDeg)) {
+    setup.camera_fov_deg = TrainSetup{}.camera_fov_deg;
+  }
   return setup;
 }
 
@@ -89,6 +95,7 @@ void TrainSetup::Save(QSettings& settings) const {
   settings.setValue("seed", seed);
   settings.setValue("use_depth", use_depth);
   settings.setValue("include_state", include_state);
+  settings.setValue("camera_fov_deg", camera_fov_deg);
   settings.setValue("run_folder", run_folder);
   settings.endGroup();
 }
@@ -142,6 +149,15 @@ TrainDialog::TrainDialog(const TrainSetup& setup, const QString& current_world, 
   state_ = new QCheckBox(QStringLiteral("the last (v, ω) as a state vector"));
   state_->setObjectName("state");
   form->addRow(QStringLiteral("S&tate"), state_);
+  camera_fov_ = new QDoubleSpinBox;
+  camera_fov_->setObjectName("camera_fov");
+  camera_fov_->setRange(rl::kMinCameraFovDeg, rl::kMaxCameraFovDeg);
+  camera_fov_->setDecimals(1);
+  camera_fov_->setSuffix(QStringLiteral("°"));
+  camera_fov_->setToolTip(
+      QStringLiteral("The camera's horizontal field of view: 57° is the Kinect's; a wider view "
+                     "sees obstacles coming from the side (the vertical stays 43°)"));
+  form->addRow(QStringLiteral("&Camera field of view"), camera_fov_);
   run_folder_ = new QLineEdit;
   run_folder_->setObjectName("run_folder");
   run_folder_->setPlaceholderText(QStringLiteral("e.g. runs/simple-rppo"));
@@ -166,6 +182,7 @@ void TrainDialog::SetSetup(const TrainSetup& setup) {
   seed_->setValue(static_cast<int>(std::min<quint64>(setup.seed, std::numeric_limits<int>::max())));
   observation_->setCurrentIndex(setup.use_depth ? 1 : 0);
   state_->setChecked(setup.include_state);
+  camera_fov_->setValue(setup.camera_fov_deg);
   run_folder_->setText(setup.run_folder);
 }
 
@@ -177,6 +194,7 @@ TrainSetup TrainDialog::setup() const {
   setup.seed = static_cast<quint64>(seed_->value());
   setup.use_depth = observation_->currentIndex() == 1;
   setup.include_state = state_->isChecked();
+  setup.camera_fov_deg = camera_fov_->value();
   setup.run_folder = run_folder_->text().trimmed();
   return setup;
 }

@@ -17,8 +17,8 @@ class QSpinBox;
 
 /// @file
 /// The dialogs of Run ▸ Train… and Run ▸ Training settings…: what to train (algorithm, steps,
-/// world, seed, observation, run folder) and the trainer's hyperparameters. Both remember their
-/// last values in the window's QSettings.
+/// world, seed, observation, camera, run folder) and the trainer's hyperparameters. Both remember
+/// their last values in the window's QSettings.
 
 namespace asl::app {
 
@@ -29,10 +29,11 @@ struct TrainSetup {
   /// The world file; empty or the current document's file: the world being edited (with its
   /// unsaved edits).
   QString world_path;
-  quint64 seed = 1;            ///< the run's seed (envs, network, sampling)
-  bool use_depth = false;      ///< RGB-D instead of RGB
-  bool include_state = false;  ///< the state vector (last v, ω)
-  QString run_folder;          ///< where run.json, the checkpoint and the CSVs go
+  quint64 seed = 1;              ///< the run's seed (envs, network, sampling)
+  bool use_depth = false;        ///< RGB-D instead of RGB
+  bool include_state = false;    ///< the state vector (last v, ω)
+  double camera_fov_deg = 57.0;  ///< the camera's horizontal field of view (°; Kinect v1: 57)
+  QString run_folder;            ///< where run.json, the checkpoint and the CSVs go
 
   /// The last values, from `settings` (defaults where missing).
   static TrainSetup Load(QSettings& settings);
@@ -70,6 +71,7 @@ class TrainDialog : public QDialog {
   QSpinBox* seed_ = nullptr;
   QComboBox* observation_ = nullptr;
   QCheckBox* state_ = nullptr;
+  QDoubleSpinBox* camera_fov_ = nullptr;
   QLineEdit* run_folder_ = nullptr;
   QLabel* error_ = nullptr;
 };

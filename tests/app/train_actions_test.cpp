@@ -149,6 +149,7 @@ void TrainActionsTest::trainDialogValuesReachTheRun() {
   dialog.findChild<QSpinBox*>("seed")->setValue(5);
   dialog.findChild<QComboBox*>("observation")->setCurrentText("RGB-D");
   dialog.findChild<QCheckBox*>("state")->setChecked(true);
+  dialog.findChild<QDoubleSpinBox*>("camera_fov")->setValue(87.0);
   dialog.accept();  // no run folder yet: refused, with the reason in the dialog
   QVERIFY(dialog.result() != QDialog::Accepted);
   QVERIFY2(dialog.error().contains("run folder"), qPrintable(dialog.error()));
@@ -172,6 +173,7 @@ void TrainActionsTest::trainDialogValuesReachTheRun() {
   QCOMPARE(stored.trainer.seed, uint64_t{5});
   QVERIFY(stored.env.use_depth);
   QVERIFY(stored.env.include_state);
+  QCOMPARE(stored.env.camera.horizontal_fov_deg, 87.0);
   QCOMPARE(QString::fromStdString(stored.world_path), window_->document()->file_path());
   const rl::Checkpoint checkpoint = rl::LoadCheckpoint(dir / "checkpoint.ckpt");
   QCOMPARE(checkpoint.env_channels, 4);
@@ -208,6 +210,7 @@ void TrainActionsTest::trainDialogValuesReachTheRun() {
   QCOMPARE(remembered.total_steps, qint64{32});
   QCOMPARE(remembered.seed, quint64{5});
   QVERIFY(remembered.use_depth && remembered.include_state);
+  QCOMPARE(remembered.camera_fov_deg, 87.0);
   QCOMPARE(remembered.run_folder, run);
 }
 
