@@ -142,24 +142,23 @@ ExplorationRun LoadExplorationRun(const std::filesystem::path& run_dir) {
 namespace {
 
 // The env a checkpoint's run stored: its run folder's run.json, else the checkpoint's own
-// copy (an exported policy), else nothing. `loaded` is the checkpoint when the caller has
-// read it already; otherwise it is read only when there is no run.json.
+// copy (`checkpoint_env`, an exported policy's), else nothing.
 std::optional<ExplorationEnvOptions> StoredEnvOptions(const std::filesystem::path& checkpoint,
-                                                      const Checkpoint* loaded) {
+                                                      const nlohmann::json& checkpoint_env) {
   const std::filesystem::path run_dir = checkpoint.parent_path();
   if (std::filesystem::exists(run_dir / ExplorationRun::kFileName)) {
     return LoadExplorationRun(run_dir).env;
   }
-  const nlohmann::json env = loaded != nullptr ? loaded->env : LoadCheckpoint(checkpoint).env;
-  if (env.is_null()) return std::nullopt;
-  return EnvOptionsFromJson(env, checkpoint.string());
+  if (checkpoint_env.is_null()) return std::nullopt;
+  return EnvOptionsFromJson(checkpoint_env, checkpoint.string());
 }
 
 }  // namespace
 
 ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,
                                           const std::filesystem::path& checkpoint) {
-  if (std::optional<ExplorationEnvOptions> stored = StoredEnvOptions(checkpoint, nullptr)) {
+  if (std::optional<ExplorationEnvOptions> stored =
+          StoredEnvOptions(checkpoint, policy.stored_env())) {
     return *stored;
   }
   ExplorationEnvOptions options;
@@ -175,7 +174,8 @@ void PrepareFineTune(const std::filesystem::path& source_checkpoint, Exploration
   const Checkpoint source = LoadCheckpoint(source_checkpoint);
   run.trainer.network = source.options.network;
   run.trainer.observation = source.options.observation;
-  if (std::optional<ExplorationEnvOptions> stored = StoredEnvOptions(source_checkpoint, &source)) {
+  if (std::optional<ExplorationEnvOptions> stored =
+          StoredEnvOptions(source_checkpoint, source.env)) {
     run.env = *stored;
   }
   run.env.use_depth = source.env_channels == 4;

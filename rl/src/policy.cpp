@@ -58,6 +58,7 @@ std::unique_ptr<Policy> Policy::Load(const std::filesystem::path& path) {
 ObservationSpec Policy::env_spec() const { return impl_->spec; }
 const TrainerOptions& Policy::options() const { return impl_->checkpoint.options; }
 const TrainingProgress& Policy::progress() const { return impl_->checkpoint.progress; }
+const nlohmann::json& Policy::stored_env() const { return impl_->checkpoint.env; }
 NetworkSummary Policy::network_summary() const {
   return impl_->q_agent ? impl_->q_agent->Describe() : impl_->agent->Describe();
 }

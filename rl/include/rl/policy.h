@@ -29,6 +29,8 @@ class Policy {
   ObservationSpec env_spec() const;
   const TrainerOptions& options() const;     ///< the training options of the checkpoint
   const TrainingProgress& progress() const;  ///< how far training got
+  /// The env its checkpoint carries (Checkpoint::env, an exported policy's); null when none.
+  const nlohmann::json& stored_env() const;
   NetworkSummary network_summary() const;
 
   /// Forgets the frame stack; call at the start of every episode.
