@@ -40,6 +40,8 @@ const char* const kTrainUsage =
     "  --config FILE            trainer options as JSON (see rl/options.h), strict\n"
     "  --action-bound C         weight of the penalty on action means beyond the clip range\n"
     "                           (ppo.action_bound_coef; default 0: the paper's loss)\n"
+    "  --lr-warmup N            the learning rate rises linearly over the first N updates\n"
+    "                           (ppo.learning_rate_warmup_updates; default 0: off)\n"
     "  --frame-stack K          the last K camera frames as the network's image (default 1;\n"
     "                           finetune: the source's, or more: its first conv is inflated)\n";
 
@@ -131,6 +133,19 @@ int RunTraining(Arguments& arguments, bool finetune) {
                      "; drop --action-bound to resume it, or start a new --out");
   }
   run.trainer.ppo.action_bound_coef = action_bound;
+  const long long warmup =
+      arguments.Integer("--lr-warmup", run.trainer.ppo.learning_rate_warmup_updates);
+  if (have_run && warmup != run.trainer.ppo.learning_rate_warmup_updates) {
+    throw InputError("asl " + arguments.command() + ": " + out.string() + " was started with " +
+                     "--lr-warmup " + std::to_string(run.trainer.ppo.learning_rate_warmup_updates) +
+                     "; drop --lr-warmup to resume it, or start a new --out");
+  }
+  if (warmup < 0 || warmup > 1'000'000) {
+    throw InputError("asl " + arguments.command() +
+                     ": --lr-warmup must be in [0, 1000000] updates (got " +
+                     std::to_string(warmup) + ")");
+  }
+  run.trainer.ppo.learning_rate_warmup_updates = static_cast<int>(warmup);
   run.trainer.run_dir = out.string();
   run.trainer.resume = resume;
 

@@ -238,6 +238,9 @@ TrainerSettingsDialog::TrainerSettingsDialog(const rl::TrainerOptions& options, 
       QStringLiteral("Adam step size at the start; decays linearly"));
   row(QStringLiteral("Learning rate (end)"), AddDouble("learning_rate_final", 6),
       QStringLiteral("Adam step size at total_steps"));
+  row(QStringLiteral("Learning-rate warm-up (updates)"), AddInt("learning_rate_warmup_updates"),
+      QStringLiteral("the step size rises linearly over the first N updates; 0: off (the paper). "
+                     "For fine-tuning: a reset Adam's first steps rewrite a trained network"));
   row(QStringLiteral("Discount γ"), AddDouble("gamma", 4), QStringLiteral("usually 0.99"));
   row(QStringLiteral("GAE λ"), AddDouble("gae_lambda", 4), QStringLiteral("usually 0.95"));
   row(QStringLiteral("Clip ε (start)"), AddDouble("clip_epsilon", 4),
@@ -324,6 +327,7 @@ void TrainerSettingsDialog::SetOptions(const rl::TrainerOptions& options) {
   const rl::PpoOptions& p = options.ppo;
   double_field("learning_rate")->setValue(p.learning_rate);
   double_field("learning_rate_final")->setValue(p.learning_rate_final);
+  int_field("learning_rate_warmup_updates")->setValue(p.learning_rate_warmup_updates);
   double_field("gamma")->setValue(p.gamma);
   double_field("gae_lambda")->setValue(p.gae_lambda);
   double_field("clip_epsilon")->setValue(p.clip_epsilon);
@@ -350,6 +354,7 @@ rl::TrainerOptions TrainerSettingsDialog::options() const {
   rl::PpoOptions& p = options.ppo;
   p.learning_rate = double_field("learning_rate")->value();
   p.learning_rate_final = double_field("learning_rate_final")->value();
+  p.learning_rate_warmup_updates = int_field("learning_rate_warmup_updates")->value();
   p.gamma = double_field("gamma")->value();
   p.gae_lambda = double_field("gae_lambda")->value();
   p.clip_epsilon = double_field("clip_epsilon")->value();

@@ -115,6 +115,8 @@ void Validate(const TrainerOptions& o) {
         p.learning_rate);
   Check(p.learning_rate_final > 0 && p.learning_rate_final <= p.learning_rate,
         "ppo.learning_rate_final", "must be in (0, learning_rate]", p.learning_rate_final);
+  Check(p.learning_rate_warmup_updates >= 0, "ppo.learning_rate_warmup_updates", "must be >= 0",
+        p.learning_rate_warmup_updates);
   Check(p.adam_beta1 >= 0 && p.adam_beta1 < 1, "ppo.adam_beta1", "must be in [0, 1)", p.adam_beta1);
   Check(p.adam_beta2 >= 0 && p.adam_beta2 < 1, "ppo.adam_beta2", "must be in [0, 1)", p.adam_beta2);
   Check(p.adam_epsilon > 0, "ppo.adam_epsilon", "must be > 0", p.adam_epsilon);
@@ -201,6 +203,7 @@ nlohmann::json ToJson(const TrainerOptions& o) {
         {"action_bound_coef", p.action_bound_coef},
         {"learning_rate", p.learning_rate},
         {"learning_rate_final", p.learning_rate_final},
+        {"learning_rate_warmup_updates", p.learning_rate_warmup_updates},
         {"adam_beta1", p.adam_beta1},
         {"adam_beta2", p.adam_beta2},
         {"adam_epsilon", p.adam_epsilon},
@@ -307,6 +310,8 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
     p.action_bound_coef = q.Number("action_bound_coef", p.action_bound_coef);
     p.learning_rate = q.Number("learning_rate", p.learning_rate);
     p.learning_rate_final = q.Number("learning_rate_final", p.learning_rate_final);
+    p.learning_rate_warmup_updates =
+        static_cast<int>(q.Integer("learning_rate_warmup_updates", p.learning_rate_warmup_updates));
     p.adam_beta1 = q.Number("adam_beta1", p.adam_beta1);
     p.adam_beta2 = q.Number("adam_beta2", p.adam_beta2);
     p.adam_epsilon = q.Number("adam_epsilon", p.adam_epsilon);

@@ -54,4 +54,9 @@ double LinearSchedule(double start, double end, double progress) {
   return start + (end - start) * p;
 }
 
+double WarmupFactor(int64_t update, int warmup_updates) {
+  if (warmup_updates <= 0 || update >= warmup_updates) return 1.0;
+  return double(std::max<int64_t>(update, 0) + 1) / double(warmup_updates);
+}
+
 }  // namespace asl::rl

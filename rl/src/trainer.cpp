@@ -366,7 +366,8 @@ RunSummary Trainer::Impl::Run() {
     schedule.clip_epsilon =
         LinearSchedule(options.ppo.clip_epsilon, options.ppo.clip_epsilon_final, schedule_progress);
     schedule.learning_rate = LinearSchedule(options.ppo.learning_rate,
-                                            options.ppo.learning_rate_final, schedule_progress);
+                                            options.ppo.learning_rate_final, schedule_progress) *
+                             WarmupFactor(start.updates, options.ppo.learning_rate_warmup_updates);
     schedule.freeze_trunk = !options.transfer.source_checkpoint.empty() &&
                             start.updates < options.transfer.freeze_trunk_updates;
     internal::RolloutView view;

@@ -233,6 +233,11 @@ void TrainActionsTest::settingsDialogValidatesLikeTheCli() {
     dialog.double_field("gamma")->setValue(0.97);
     dialog.double_field("learning_rate")->setValue(0.001);
     dialog.int_field("epochs")->setValue(3);
+    dialog.int_field("learning_rate_warmup_updates")->setValue(-2);
+    dialog.accept();
+    QVERIFY(dialog.result() != QDialog::Accepted);
+    QVERIFY2(dialog.error().contains("learning_rate_warmup_updates"), qPrintable(dialog.error()));
+    dialog.int_field("learning_rate_warmup_updates")->setValue(100);
     dialog.accept();
     QCOMPARE(dialog.result(), int(QDialog::Accepted));
     QVERIFY(dialog.error().isEmpty());
@@ -247,6 +252,7 @@ void TrainActionsTest::settingsDialogValidatesLikeTheCli() {
   MakeWindow();
   QCOMPARE(train_->trainer_options().ppo.gamma, 0.97);
   QCOMPARE(train_->trainer_options().ppo.epochs, 3);
+  QCOMPARE(train_->trainer_options().ppo.learning_rate_warmup_updates, 100);
 
   // a config file (as asl train --config) with an unknown key: refused with the CLI's message
   const QString config = folder_->filePath("bad.json");

@@ -203,6 +203,9 @@ TEST(CliTest, MalformedFlags) {
       {"train", "--world", world, "--steps", "1000", "--out", "run", "--frame-stack", "0"},
       HasSubstr("--frame-stack must be in [1, 16] (got 0)"), dir);
   ExpectRejected(
+      {"train", "--world", world, "--steps", "1000", "--out", "run", "--lr-warmup", "-5"},
+      HasSubstr("--lr-warmup must be in [0, 1000000] updates (got -5)"), dir);
+  ExpectRejected(
       {"train", "--world", world, "--steps", "1000", "--out", "run", "--collision-reward", "5"},
       HasSubstr("--collision-reward must be a number <= 0"), dir);
   for (const char* fov : {"200", "87y58", "87x5", "wide", "87x58x1"}) {

@@ -25,6 +25,7 @@ TEST(OptionsTest, JsonRoundTripKeepsEveryField) {
   o.observation.frame_stack = 3;
   o.ppo.sampling = MinibatchSampling::kEpochs;
   o.ppo.gamma = 0.97;
+  o.ppo.learning_rate_warmup_updates = 100;
   o.transfer.source_checkpoint = "a/b.ckpt";
   o.transfer.freeze_trunk_updates = 7;
   const TrainerOptions back = TrainerOptionsFromJson(ToJson(o), "test");
@@ -51,6 +52,10 @@ TEST(OptionsTest, ValidateNamesTheField) {
   TrainerOptions p;
   p.ppo.clip_epsilon_final = 0.3;
   EXPECT_THAT([&] { Validate(p); }, ThrowsMessage<InputError>(HasSubstr("ppo.clip_epsilon_final")));
+  TrainerOptions q;
+  q.ppo.learning_rate_warmup_updates = -1;
+  EXPECT_THAT([&] { Validate(q); },
+              ThrowsMessage<InputError>(HasSubstr("ppo.learning_rate_warmup_updates")));
 }
 
 // Every trainer config shipped with the repository (bench/results/configs, used by

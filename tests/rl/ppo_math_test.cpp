@@ -82,5 +82,14 @@ TEST(LinearScheduleTest, InterpolatesAndClamps) {
   EXPECT_DOUBLE_EQ(LinearSchedule(0.2, 0.1, 2.0), 0.1);
 }
 
+TEST(WarmupFactorTest, RisesLinearlyOverTheWarmupThenStaysAtOne) {
+  EXPECT_DOUBLE_EQ(WarmupFactor(0, 4), 0.25);
+  EXPECT_DOUBLE_EQ(WarmupFactor(2, 4), 0.75);
+  EXPECT_DOUBLE_EQ(WarmupFactor(3, 4), 1.0);
+  EXPECT_DOUBLE_EQ(WarmupFactor(500, 4), 1.0);
+  EXPECT_DOUBLE_EQ(WarmupFactor(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(WarmupFactor(0, -3), 1.0);
+}
+
 }  // namespace
 }  // namespace asl::rl

@@ -361,6 +361,76 @@ TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
 namespace asl::rl {
 namespace {
 
+// The warm-up scales the step size the optimiser takes, not only the reported one. The first
+// step of a reset Adam moves each weight by lr·g/(|g| + ε): with one gradient step per update and
+// the same seed (the same rollout, so the same g), the first update of a fine-tuning with a
+// 10-update warm-up moves the copied weights exactly a tenth as far as one without.
+TEST(TrainerTest, LearningRateWarmupScalesTheFirstUpdatesAndAResumeContinuesIt) {
+  const auto source_dir = TempDir("warmup_source");
+  TrainerOptions source = SmallRun(1);
+  source.run_dir = source_dir.string();
+  Trainer(source, Factory()).Run();
+  const auto source_file = source_dir / Trainer::kCheckpointFile;
+  std::map<std::string, std::vector<float>> copied;
+  for (const NamedTensor& t : LoadCheckpoint(source_file).tensors) copied[t.name] = t.values;
+
+  // mean |Δw| of the trunk and actor weights after one fine-tuning update
+  auto first_update_change = [&](int warmup_updates, std::vector<double>& rates) {
+    const auto dir = TempDir("warmup_" + std::to_string(warmup_updates));
+    TrainerOptions o = SmallRun(1);
+    o.seed = 11;
+    o.run_dir = dir.string();
+    o.transfer.source_checkpoint = source_file.string();
+    o.ppo.learning_rate_warmup_updates = warmup_updates;
+    o.ppo.num_minibatches = 1;
+    o.ppo.epochs = 1;
+    o.actor_threads = 1;
+    Trainer(o, Factory(),
+            {.on_episode = {},
+             .on_update = [&](const UpdateStats& u) { rates.push_back(u.learning_rate); },
+             .on_gradient_step = {}})
+        .Run();
+    double sum = 0.0;
+    int64_t count = 0;
+    for (const NamedTensor& t : LoadCheckpoint(dir / Trainer::kCheckpointFile).tensors) {
+      // the network's weights ("net.…"), not the optimiser's moments ("adam.m.net.…")
+      if (!t.name.starts_with("net.") || t.name.find("weight") == std::string::npos) continue;
+      const std::vector<float>& before = copied.at(t.name);
+      for (size_t i = 0; i < t.values.size(); ++i) sum += std::abs(t.values[i] - before[i]);
+      count += static_cast<int64_t>(t.values.size());
+    }
+    return sum / double(count);
+  };
+  std::vector<double> full_rates, warm_rates;
+  const double full = first_update_change(0, full_rates);
+  const double warm = first_update_change(10, warm_rates);
+  ASSERT_EQ(full_rates.size(), 1u);
+  ASSERT_EQ(warm_rates.size(), 1u);
+  EXPECT_DOUBLE_EQ(full_rates[0], 1e-3);
+  EXPECT_DOUBLE_EQ(warm_rates[0], 1e-4);
+  EXPECT_GT(full, 0.0);
+  EXPECT_NEAR(warm / full, 0.1, 1e-3) << "full " << full << ", warm-up " << warm;
+
+  // a resumed run continues the ramp from its update count: 1/4, 2/4 | 3/4, 1, 1
+  const auto dir = TempDir("warmup_resume");
+  TrainerOptions o = SmallRun(2);
+  o.run_dir = dir.string();
+  o.ppo.learning_rate_warmup_updates = 4;
+  std::vector<double> rates;
+  const TrainerCallbacks record{
+      .on_episode = {},
+      .on_update = [&](const UpdateStats& u) { rates.push_back(u.learning_rate); },
+      .on_gradient_step = {}};
+  Trainer(o, Factory(), record).Run();
+  o.resume = true;
+  o.total_steps = SmallRun(5).total_steps;
+  Trainer(o, Factory(), record).Run();
+  ASSERT_EQ(rates.size(), 5u);
+  const std::vector<double> expected = {2.5e-4, 5e-4, 7.5e-4, 1e-3, 1e-3};
+  for (size_t i = 0; i < rates.size(); ++i)
+    EXPECT_DOUBLE_EQ(rates[i], expected[i]) << "update " << i + 1;
+}
+
 TEST(TrainerTest, StopDuringCollectionDropsThePartialRollout) {
   const auto dir = TempDir("stop_mid");
   TrainerOptions o = SmallRun(10);

@@ -95,6 +95,12 @@ struct PpoOptions {
   double action_bound_coef = 0.0;
   double learning_rate = 3e-4;        ///< Adam step size at the start
   double learning_rate_final = 1e-4;  ///< at the end (linear decay over total_steps)
+  /// The step size rises linearly from learning_rate/N to the schedule's over the first N
+  /// updates of a run (0: off, the paper's Algorithm 1). For fine-tuning: Adam starts from a
+  /// reset state, and its first steps move every weight by the full step size whatever its
+  /// gradient, which rewrites a trained network (approx. KL 2.6 and 10.9 in the first updates
+  /// of a simple.json policy fine-tuned in complex.json, against 0.004 from scratch).
+  int learning_rate_warmup_updates = 0;
   double adam_beta1 = 0.9;
   double adam_beta2 = 0.999;
   double adam_epsilon = 1e-5;

@@ -34,4 +34,8 @@ double GaussianLogProb(const float* mean, const float* log_std, const float* act
 /// Linear interpolation from `start` (progress 0) to `end` (progress 1), progress clamped.
 double LinearSchedule(double start, double end, double progress);
 
+/// The factor of a linear learning-rate warm-up: (update + 1) / warmup_updates for the first
+/// `warmup_updates` updates of a run (update counts from 0), then 1; warmup_updates <= 0: 1.
+double WarmupFactor(int64_t update, int warmup_updates);
+
 }  // namespace asl::rl
