@@ -51,6 +51,16 @@ const char* const kFinetuneExtraUsage =
 
 bool SameJson(const nlohmann::json& a, const nlohmann::json& b) { return a == b; }
 
+// A flag that is part of a run's identity: resuming the run with another value is refused.
+void RefuseChangeOnResume(const Arguments& arguments, bool have_run,
+                          const std::filesystem::path& out, const std::string& flag, bool changed,
+                          const std::string& started_with) {
+  if (!have_run || !changed) return;
+  throw InputError("asl " + arguments.command() + ": " + out.string() + " was started with " +
+                   flag + " " + started_with + "; drop " + flag +
+                   " to resume it, or start a new --out");
+}
+
 int RunTraining(Arguments& arguments, bool finetune) {
   const bool json_output = arguments.Switch("--json");
   const std::filesystem::path out =
@@ -127,19 +137,15 @@ int RunTraining(Arguments& arguments, bool finetune) {
   run.trainer.keep_checkpoint_every_updates = static_cast<int>(
       arguments.Integer("--keep-checkpoints", run.trainer.keep_checkpoint_every_updates));
   const double action_bound = arguments.Number("--action-bound", run.trainer.ppo.action_bound_coef);
-  if (have_run && action_bound != run.trainer.ppo.action_bound_coef) {
-    throw InputError("asl " + arguments.command() + ": " + out.string() + " was started with " +
-                     "--action-bound " + nlohmann::json(run.trainer.ppo.action_bound_coef).dump() +
-                     "; drop --action-bound to resume it, or start a new --out");
-  }
+  RefuseChangeOnResume(arguments, have_run, out, "--action-bound",
+                       action_bound != run.trainer.ppo.action_bound_coef,
+                       nlohmann::json(run.trainer.ppo.action_bound_coef).dump());
   run.trainer.ppo.action_bound_coef = action_bound;
   const long long warmup =
       arguments.Integer("--lr-warmup", run.trainer.ppo.learning_rate_warmup_updates);
-  if (have_run && warmup != run.trainer.ppo.learning_rate_warmup_updates) {
-    throw InputError("asl " + arguments.command() + ": " + out.string() + " was started with " +
-                     "--lr-warmup " + std::to_string(run.trainer.ppo.learning_rate_warmup_updates) +
-                     "; drop --lr-warmup to resume it, or start a new --out");
-  }
+  RefuseChangeOnResume(arguments, have_run, out, "--lr-warmup",
+                       warmup != run.trainer.ppo.learning_rate_warmup_updates,
+                       std::to_string(run.trainer.ppo.learning_rate_warmup_updates));
   if (warmup < 0 || warmup > 1'000'000) {
     throw InputError("asl " + arguments.command() +
                      ": --lr-warmup must be in [0, 1000000] updates (got " +
@@ -169,11 +175,9 @@ int RunTraining(Arguments& arguments, bool finetune) {
   // after the source's options, so that a fine-tuned network can see more frames than its source
   const long long frame_stack =
       arguments.Integer("--frame-stack", run.trainer.observation.frame_stack);
-  if (have_run && frame_stack != run.trainer.observation.frame_stack) {
-    throw InputError("asl " + arguments.command() + ": " + out.string() + " was started with " +
-                     "--frame-stack " + std::to_string(run.trainer.observation.frame_stack) +
-                     "; drop --frame-stack to resume it, or start a new --out");
-  }
+  RefuseChangeOnResume(arguments, have_run, out, "--frame-stack",
+                       frame_stack != run.trainer.observation.frame_stack,
+                       std::to_string(run.trainer.observation.frame_stack));
   if (frame_stack < 1 || frame_stack > 16) {
     throw InputError("asl " + arguments.command() + ": --frame-stack must be in [1, 16] (got " +
                      std::to_string(frame_stack) + ")");

@@ -281,6 +281,38 @@ TEST(CliTest, CameraFieldOfViewIsTheRunsAndTravelsWithItsPolicy) {
             87.0);
 }
 
+TEST(CliTest, LrWarmupIsTheRunsAndAResumeKeepsIt) {
+  // the shipped policy fine-tuned with a 50-update warm-up: the run stores it, its first update
+  // takes a fiftieth of the step size (3e-4 at the start of the schedule), a resume keeps it
+  const TempDir dir;
+  const std::string policy =
+      (kSource / "assets" / "policies" / "rppo_simple_to_complex.ckpt").string();
+  const Result r = RunAsl({"finetune", "--from", policy, "--world", kSimpleWorld.string(),
+                           "--lr-warmup", "50", "--envs", "2", "--steps", "256", "--actor-threads",
+                           "1", "--learner-threads", "1", "--out", "run"},
+                          dir.path());
+  ASSERT_TRUE(r.exited);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json run = nlohmann::json::parse(asl::ReadFile(dir.path() / "run" / "run.json"));
+  EXPECT_EQ(run.at("trainer").at("ppo").at("learning_rate_warmup_updates").get<int>(), 50);
+  std::istringstream updates(asl::ReadFile(dir.path() / "run" / "updates.csv"));
+  const auto next_row = [&updates] {
+    std::string line, cell;
+    std::getline(updates, line);
+    std::vector<std::string> cells;
+    for (std::istringstream in(line); std::getline(in, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  const std::vector<std::string> columns = next_row();
+  const std::vector<std::string> values = next_row();
+  ASSERT_EQ(columns.size(), values.size());
+  const auto column = std::find(columns.begin(), columns.end(), "learning_rate") - columns.begin();
+  ASSERT_LT(column, static_cast<long>(columns.size()));
+  EXPECT_NEAR(std::stod(values[column]), 3e-4 / 50, 1e-8);
+  ExpectRejected({"finetune", "--out", "run", "--resume", "--lr-warmup", "10", "--steps", "512"},
+                 HasSubstr("was started with --lr-warmup 50; drop --lr-warmup"), dir);
+}
+
 TEST(CliTest, FinetuneOntoMoreFramesInflatesTheFirstConvolution) {
   // the shipped one-frame policy fine-tuned with three frames: every tensor transfers, the
   // first convolution onto the newest frame
