@@ -25,8 +25,9 @@
 # (after transfer-stack: its one-frame pair with r_c -20 for both runs, ~50 minutes) and
 # transfer-seed2 and transfer-seed3 (after transfer-stack: transfer-4m's pair on training
 # seed 2 or 3, fine-tuned from transfer-stack's source, ~1 h 40 min each) and transfer-wide
-# (that pair with an 87-degree camera and its own simple-world source, ~2 h 30 min) are run
-# only when named.
+# (that pair with an 87-degree camera and its own simple-world source, ~2 h 30 min) and
+# transfer-warmup (after transfer-wide: its fine-tuning with a learning-rate warm-up, from its
+# source and from a source trained with the action bound, ~2 h 30 min) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -247,6 +248,25 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/transfer_wide_$y.png" --title "complex.json, 87-degree camera, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/wide-ft-4m=fine-tuned, 87 degrees" "$out/wide-scratch-4m=from scratch, 87 degrees"
+      done ;;
+    transfer-warmup)
+      # after transfer-wide: its 87-degree fine-tuning again with a 100-update learning-rate
+      # warm-up, from transfer-wide's source, and from a source trained on simple.json with the
+      # action bound (its means start inside the clip range, so that the bound's penalty does
+      # not drive the first updates); both against transfer-wide's run from scratch, 4M-step
+      # budgets, one actor and one learner thread per run, every 245th update's checkpoint and
+      # the final one evaluated twice; the figures show the first 1.5M steps
+      train wide-ft-warmup-4m finetune --from "$out/wide-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}" &
+      lane_b=$!
+      train wide-source-bound train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --camera-fov 87 --action-bound 1 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1
+      train wide-ft-bound-4m finetune --from "$out/wide-source-bound/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
+      wait $lane_b
+      "$asl" eval --policy "$out/wide-source-bound/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_wide-source-bound.json"
+      evaluate_twice "$out/wide-source-bound/checkpoint.ckpt" "$worlds/complex.json" wide-source-bound-complex  # zero-shot
+      evaluate_kept_twice "$worlds/complex.json" wide-ft-warmup-4m wide-ft-bound-4m
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_warmup_$y.png" --title "complex.json, 87-degree camera, the first 1.5M steps: fine-tuned with a warm-up vs from scratch" --y $y --window 200 --max-x 1500000 \
+          "$out/wide-ft-4m=fine-tuned (transfer-wide)" "$out/wide-ft-warmup-4m=fine-tuned, warm-up" "$out/wide-ft-bound-4m=fine-tuned from a bounded source, warm-up" "$out/wide-scratch-4m=from scratch"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
