@@ -27,7 +27,7 @@
 # seed 2 or 3, fine-tuned from transfer-stack's source, ~1 h 40 min each) and transfer-wide
 # (that pair with an 87-degree camera and its own simple-world source, ~2 h 30 min) and
 # transfer-warmup (after transfer-wide: its fine-tuning with a learning-rate warm-up, from its
-# source and from a source trained with the action bound, ~2 h 30 min) are run only when named.
+# source and from a source trained with the action bound, ~3 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
