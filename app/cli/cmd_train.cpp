@@ -47,7 +47,9 @@ const char* const kTrainUsage =
 
 const char* const kFinetuneExtraUsage =
     "  --from CKPT              source checkpoint (e.g. runs/simple/checkpoint.ckpt)\n"
-    "  --freeze-trunk M         keep the conv trunk fixed for the first M updates (default 0)\n";
+    "  --freeze-trunk M         keep the conv trunk fixed for the first M updates (default 0)\n"
+    "  --source-weight W        start from W * source + (1 - W) * a fresh initialisation\n"
+    "                           (shrink and perturb; the log-std as copied; default 1)\n";
 
 bool SameJson(const nlohmann::json& a, const nlohmann::json& b) { return a == b; }
 
@@ -171,6 +173,17 @@ int RunTraining(Arguments& arguments, bool finetune) {
     }
     run.trainer.transfer.freeze_trunk_updates = static_cast<int>(
         arguments.Integer("--freeze-trunk", run.trainer.transfer.freeze_trunk_updates));
+    const double source_weight =
+        arguments.Number("--source-weight", run.trainer.transfer.source_weight);
+    RefuseChangeOnResume(arguments, have_run, out, "--source-weight",
+                         source_weight != run.trainer.transfer.source_weight,
+                         nlohmann::json(run.trainer.transfer.source_weight).dump());
+    if (!(source_weight > 0.0 && source_weight <= 1.0)) {
+      throw InputError("asl finetune: --source-weight must be in (0, 1] (got " +
+                       nlohmann::json(source_weight).dump() +
+                       "); 1 copies the source as it is, 0.8 keeps 80 % of it");
+    }
+    run.trainer.transfer.source_weight = source_weight;
   }
   // after the source's options, so that a fine-tuned network can see more frames than its source
   const long long frame_stack =
@@ -260,6 +273,12 @@ int RunTraining(Arguments& arguments, bool finetune) {
                      "start at zero)\n",
                      name.c_str(), run.trainer.observation.frame_stack);
       }
+      if (run.trainer.transfer.source_weight < 1.0) {
+        std::fprintf(stderr,
+                     "transfer: each copied tensor is %g x source + %g x its fresh "
+                     "initialisation (the log-std as copied)\n",
+                     run.trainer.transfer.source_weight, 1.0 - run.trainer.transfer.source_weight);
+      }
     }
   }
   std::signal(SIGINT, OnStopSignal);
@@ -294,6 +313,7 @@ int RunTraining(Arguments& arguments, bool finetune) {
     result["transfer_copied"] = trainer.transfer_report().copied;
     result["transfer_skipped"] = trainer.transfer_report().skipped;
     result["transfer_inflated"] = trainer.transfer_report().inflated_names;
+    result["transfer_source_weight"] = run.trainer.transfer.source_weight;
   }
   if (json_output) {
     PrintJson(result);

@@ -325,9 +325,9 @@ void Agent::ImportTensors(const std::vector<NamedTensor>& tensors, const std::st
 }
 
 TransferReport Agent::TransferFrom(const std::vector<NamedTensor>& tensors,
-                                   const TransferFrames& frames) {
+                                   const TransferFrames& frames, double source_weight) {
   Impl& im = *impl_;
-  TransferReport report = CopyMatchingTensors(im.names, im.params, tensors, frames);
+  TransferReport report = CopyMatchingTensors(im.names, im.params, tensors, frames, source_weight);
   im.ResetOptimizer();
   return report;
 }

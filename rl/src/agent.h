@@ -85,8 +85,10 @@ class Agent {
 
   /// Copies the "net.*" tensors whose name and shape match, and inflates the first convolution of a
   /// source with fewer stacked frames (`frames`, rl/checkpoint.h); resets the optimiser.
+  /// Each copied tensor but the log-std is blended with its fresh initialisation:
+  /// source_weight * source + (1 - source_weight) * fresh (TransferOptions::source_weight).
   TransferReport TransferFrom(const std::vector<NamedTensor>& tensors,
-                              const TransferFrames& frames = {});
+                              const TransferFrames& frames = {}, double source_weight = 1.0);
 
   NetworkSummary Describe() const;
   const NetworkInput& input() const;

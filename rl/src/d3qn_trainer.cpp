@@ -564,8 +564,8 @@ D3qnTrainer::D3qnTrainer(const TrainerOptions& options_in, EnvFactory make_env,
     im.resumed = true;
   } else if (!o.transfer.source_checkpoint.empty()) {
     const Checkpoint source = LoadCheckpoint(o.transfer.source_checkpoint);
-    im.transfer =
-        im.agent->TransferFrom(source.tensors, internal::FramesOf(source, im.env_spec, o));
+    im.transfer = im.agent->TransferFrom(source.tensors, internal::FramesOf(source, im.env_spec, o),
+                                         o.transfer.source_weight);
   }
   im.live_steps = im.progress.env_steps;
   im.live_episodes = im.progress.episodes;

@@ -482,13 +482,18 @@ bool IsInflatable(const NamedTensor& source, const std::vector<int64_t>& target,
 TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
                                    std::vector<torch::Tensor>& params,
                                    const std::vector<NamedTensor>& tensors,
-                                   const TransferFrames& frames) {
+                                   const TransferFrames& frames, double source_weight) {
   std::map<std::string, const NamedTensor*> by_name;
   for (const NamedTensor& t : tensors) by_name[t.name] = &t;
   TransferReport report;
   for (size_t i = 0; i < params.size(); ++i) {
     const auto it = by_name.find(names[i]);
     const std::vector<int64_t> expected(params[i].sizes().begin(), params[i].sizes().end());
+    const size_t copied_before = report.copied_names.size();
+    // the target's own initialisation, for the blend below
+    const bool blend = source_weight < 1.0 && names[i] != "net.log_std";
+    torch::Tensor fresh;
+    if (blend) fresh = params[i].detach().clone();
     if (it == by_name.end()) {
       report.skipped_names.push_back(names[i] + " (not in source)");
     } else if (it->second->shape == expected) {
@@ -508,6 +513,10 @@ TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
     } else {
       report.skipped_names.push_back(names[i] + " (shape " + ShapeText(it->second->shape) + " vs " +
                                      ShapeText(expected) + ")");
+    }
+    if (blend && report.copied_names.size() > copied_before) {
+      torch::NoGradGuard no_grad;
+      params[i].mul_(source_weight).add_(fresh, 1.0 - source_weight);
     }
   }
   report.copied = static_cast<int>(report.copied_names.size());

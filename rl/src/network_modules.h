@@ -38,11 +38,13 @@ void CopyInto(torch::Tensor& target, const NamedTensor& source);
 
 /// The transfer both agents share: copies into `params` (named `names`, "net.*") every source
 /// tensor of the same name and shape, and inflates the first convolution ("net.conv1.weight")
-/// of a source with fewer stacked frames (`frames`). The caller resets its optimiser.
+/// of a source with fewer stacked frames (`frames`). Every copied tensor but "net.log_std" is
+/// then blended with the value it had: source_weight * copy + (1 - source_weight) * before
+/// (TransferOptions::source_weight; 1: a plain copy). The caller resets its optimiser.
 TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
                                    std::vector<torch::Tensor>& params,
                                    const std::vector<NamedTensor>& tensors,
-                                   const TransferFrames& frames);
+                                   const TransferFrames& frames, double source_weight = 1.0);
 
 /// Orthogonal initialisation (Saxe et al.) from our own generator, so a run seed fixes the
 /// weights without touching torch's global generator. Biases are zeroed by the caller.

@@ -156,6 +156,8 @@ void Validate(const TrainerOptions& o) {
         "d3qn.epsilon_decay_fraction", "must be in [0, 1]", d.epsilon_decay_fraction);
   Check(o.transfer.freeze_trunk_updates >= 0, "transfer.freeze_trunk_updates", "must be >= 0",
         o.transfer.freeze_trunk_updates);
+  Check(o.transfer.source_weight > 0 && o.transfer.source_weight <= 1, "transfer.source_weight",
+        "must be in (0, 1] (1: copy the source as it is)", o.transfer.source_weight);
 }
 
 nlohmann::json ToJson(const TrainerOptions& o) {
@@ -233,7 +235,8 @@ nlohmann::json ToJson(const TrainerOptions& o) {
         {"dueling", d.dueling}}},
       {"transfer",
        {{"source_checkpoint", o.transfer.source_checkpoint},
-        {"freeze_trunk_updates", o.transfer.freeze_trunk_updates}}},
+        {"freeze_trunk_updates", o.transfer.freeze_trunk_updates},
+        {"source_weight", o.transfer.source_weight}}},
   };
 }
 
@@ -351,6 +354,7 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
     o.transfer.source_checkpoint = t.String("source_checkpoint", o.transfer.source_checkpoint);
     o.transfer.freeze_trunk_updates =
         static_cast<int>(t.Integer("freeze_trunk_updates", o.transfer.freeze_trunk_updates));
+    o.transfer.source_weight = t.Number("source_weight", o.transfer.source_weight);
     t.Finish();
   }
   top.Finish();

@@ -227,9 +227,9 @@ void QAgent::ImportTensors(const std::vector<NamedTensor>& tensors, const std::s
 }
 
 TransferReport QAgent::TransferFrom(const std::vector<NamedTensor>& tensors,
-                                    const TransferFrames& frames) {
+                                    const TransferFrames& frames, double source_weight) {
   Impl& im = *impl_;
-  TransferReport report = CopyMatchingTensors(im.names, im.params, tensors, frames);
+  TransferReport report = CopyMatchingTensors(im.names, im.params, tensors, frames, source_weight);
   UpdateTarget(1.0);
   im.ResetOptimizer();
   return report;

@@ -68,8 +68,10 @@ class QAgent {
   /// Copies the "net.*" tensors whose name and shape match (e.g. the trunk of a ppo
   /// checkpoint; a source with fewer stacked frames: see TransferFrames), sets the target to the
   /// result and resets the optimiser.
+  /// Each copied tensor but the log-std is blended with its fresh initialisation:
+  /// source_weight * source + (1 - source_weight) * fresh (TransferOptions::source_weight).
   TransferReport TransferFrom(const std::vector<NamedTensor>& tensors,
-                              const TransferFrames& frames = {});
+                              const TransferFrames& frames = {}, double source_weight = 1.0);
 
   NetworkSummary Describe() const;
   const NetworkInput& input() const;

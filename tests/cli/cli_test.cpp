@@ -205,6 +205,16 @@ TEST(CliTest, MalformedFlags) {
   ExpectRejected(
       {"train", "--world", world, "--steps", "1000", "--out", "run", "--lr-warmup", "-5"},
       HasSubstr("--lr-warmup must be in [0, 1000000] updates (got -5)"), dir);
+  const std::string policy =
+      (kSource / "assets" / "policies" / "rppo_simple_to_complex.ckpt").string();
+  for (const char* weight : {"0", "1.5", "-0.2"}) {
+    ExpectRejected({"finetune", "--from", policy, "--world", world, "--steps", "1000", "--out",
+                    "run", "--source-weight", weight},
+                   HasSubstr("--source-weight must be in (0, 1]"), dir);
+  }
+  ExpectRejected(
+      {"train", "--world", world, "--steps", "1000", "--out", "run", "--source-weight", "0.8"},
+      HasSubstr("unknown flag --source-weight"), dir);
   ExpectRejected(
       {"train", "--world", world, "--steps", "1000", "--out", "run", "--collision-reward", "5"},
       HasSubstr("--collision-reward must be a number <= 0"), dir);

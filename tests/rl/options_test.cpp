@@ -28,6 +28,7 @@ TEST(OptionsTest, JsonRoundTripKeepsEveryField) {
   o.ppo.learning_rate_warmup_updates = 100;
   o.transfer.source_checkpoint = "a/b.ckpt";
   o.transfer.freeze_trunk_updates = 7;
+  o.transfer.source_weight = 0.75;
   const TrainerOptions back = TrainerOptionsFromJson(ToJson(o), "test");
   EXPECT_EQ(ToJson(back), ToJson(o));
   EXPECT_EQ(back.network.algo, Algo::kConv);
@@ -56,6 +57,13 @@ TEST(OptionsTest, ValidateNamesTheField) {
   q.ppo.learning_rate_warmup_updates = -1;
   EXPECT_THAT([&] { Validate(q); },
               ThrowsMessage<InputError>(HasSubstr("ppo.learning_rate_warmup_updates")));
+  for (double weight : {0.0, -0.5, 1.01}) {
+    TrainerOptions r;
+    r.transfer.source_weight = weight;
+    EXPECT_THAT([&] { Validate(r); },
+                ThrowsMessage<InputError>(HasSubstr("transfer.source_weight")))
+        << weight;
+  }
 }
 
 // Every trainer config shipped with the repository (bench/results/configs, used by

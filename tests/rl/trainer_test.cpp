@@ -355,6 +355,49 @@ TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
   EXPECT_NE(after.at("net.actor.0.weight"), before.at("net.actor.0.weight"));
 }
 
+TEST(TrainerTest, SourceWeightBlendsTheCopiedNetworkWithTheRunsOwnInitialisation) {
+  // two fine-tunings of one source that differ only in transfer.source_weight, the trunk frozen
+  // all along: each run's conv1 is w * source + (1 - w) * fresh, with the same fresh weights
+  // (the run's seed), so both give back one and the same fresh tensor
+  const auto source_dir = TempDir("blend_source");
+  TrainerOptions source = SmallRun(1);
+  source.run_dir = source_dir.string();
+  Trainer(source, Factory()).Run();
+  const auto source_file = source_dir / Trainer::kCheckpointFile;
+  const auto conv1_of = [](const std::filesystem::path& file) {
+    for (const NamedTensor& t : LoadCheckpoint(file).tensors) {
+      if (t.name == "net.conv1.weight") return t.values;
+    }
+    return std::vector<float>{};
+  };
+  const std::vector<float> s = conv1_of(source_file);
+  const auto fine_tune = [&](double weight, const std::string& name) {
+    const auto dir = TempDir(name);
+    TrainerOptions target = SmallRun(2);
+    target.seed = 11;
+    target.run_dir = dir.string();
+    target.transfer.source_checkpoint = source_file.string();
+    target.transfer.freeze_trunk_updates = 2;
+    target.transfer.source_weight = weight;
+    Trainer(target, Factory()).Run();
+    return conv1_of(dir / Trainer::kCheckpointFile);
+  };
+  const std::vector<float> half = fine_tune(0.5, "blend_half");
+  const std::vector<float> quarter = fine_tune(0.25, "blend_quarter");
+  ASSERT_EQ(s.size(), half.size());
+  ASSERT_EQ(s.size(), quarter.size());
+  double largest_difference = 0.0;
+  for (size_t k = 0; k < s.size(); ++k) {
+    const double fresh_from_half = (half[k] - 0.5 * s[k]) / 0.5;
+    const double fresh_from_quarter = (quarter[k] - 0.25 * s[k]) / 0.75;
+    ASSERT_NEAR(fresh_from_half, fresh_from_quarter, 1e-5 * (1.0 + std::abs(fresh_from_half)))
+        << "conv1.weight[" << k << "]";
+    largest_difference = std::max(largest_difference, std::abs(fresh_from_half - s[k]));
+  }
+  // the fresh weights are not the source's, so the blends really moved
+  EXPECT_GT(largest_difference, 1e-3);
+}
+
 }  // namespace
 }  // namespace asl::rl
 

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <random>
 #include <set>
@@ -24,14 +25,18 @@ std::map<std::string, NamedTensor> ByName(const std::vector<NamedTensor>& tensor
   return out;
 }
 
+// A ppo source and an rppo target of these options share all but the relational block and the
+// first layer of each head.
+NetworkOptions SmallNetwork(Algo algo) {
+  NetworkOptions options;
+  options.algo = algo;
+  options.hidden_sizes = {32, 16};
+  return options;
+}
+
 TEST(TransferTest, CopiesExactlyTheTensorsWithMatchingNameAndShape) {
-  NetworkOptions source_options;
-  source_options.algo = Algo::kPpo;
-  source_options.hidden_sizes = {32, 16};
-  NetworkOptions target_options = source_options;
-  target_options.algo = Algo::kRppo;
-  internal::Agent source(source_options, PpoOptions{}, kInput, 1);
-  internal::Agent target(target_options, PpoOptions{}, kInput, 2);
+  internal::Agent source(SmallNetwork(Algo::kPpo), PpoOptions{}, kInput, 1);
+  internal::Agent target(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 2);
   const auto before = ByName(target.ExportTensors(false));
   const auto from = ByName(source.ExportTensors(false));
 
@@ -76,6 +81,48 @@ TEST(TransferTest, CopiesExactlyTheTensorsWithMatchingNameAndShape) {
     EXPECT_TRUE(std::all_of(t.values.begin(), t.values.end(), [](float v) { return v == 0; }))
         << t.name;
   }
+}
+
+TEST(TransferTest, SourceWeightBlendsEachCopiedTensorWithItsFreshInitialisation) {
+  internal::Agent source(SmallNetwork(Algo::kPpo), PpoOptions{}, kInput, 1);
+  internal::Agent target(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 2);
+  // a log-std unlike the target's initial one, so that a blend of it would show
+  std::vector<NamedTensor> from_tensors = source.ExportTensors(false);
+  for (NamedTensor& t : from_tensors) {
+    if (t.name == "net.log_std") t.values = {-1.25f, -0.75f};
+  }
+  const auto before = ByName(target.ExportTensors(false));
+  const auto from = ByName(from_tensors);
+  constexpr double kSourceWeight = 0.8;
+
+  const TransferReport report = target.TransferFrom(from_tensors, {}, kSourceWeight);
+  const auto after = ByName(target.ExportTensors(false));
+
+  const std::set<std::string> copied(report.copied_names.begin(), report.copied_names.end());
+  ASSERT_EQ(copied.size(), 19u);  // as in the plain copy above
+  int blended_weights = 0;
+  for (const auto& [name, tensor] : after) {
+    if (name == "net.log_std") {
+      EXPECT_EQ(tensor.values, from.at(name).values) << "the log-std is copied as it is";
+    } else if (copied.count(name)) {
+      const std::vector<float>& s = from.at(name).values;
+      const std::vector<float>& b = before.at(name).values;
+      ASSERT_EQ(tensor.values.size(), s.size()) << name;
+      for (size_t k = 0; k < s.size(); ++k) {
+        const double expected = kSourceWeight * s[k] + (1.0 - kSourceWeight) * b[k];
+        ASSERT_NEAR(tensor.values[k], expected, 1e-6 * (1.0 + std::abs(expected)))
+            << name << "[" << k << "]";
+      }
+      // the fresh weights are not zero, so a weight tensor really moved off the source's values
+      if (name.find(".weight") != std::string::npos) {
+        EXPECT_NE(tensor.values, s) << name;
+        ++blended_weights;
+      }
+    } else {
+      EXPECT_EQ(tensor.values, before.at(name).values) << name << " must keep its init";
+    }
+  }
+  EXPECT_GE(blended_weights, 8);
 }
 
 TEST(TransferTest, InflatesTheFirstConvolutionOntoTheNewestOfMoreStackedFrames) {

@@ -144,6 +144,12 @@ struct D3qnOptions {
 struct TransferOptions {
   std::string source_checkpoint;  ///< empty: train from scratch
   int freeze_trunk_updates = 0;   ///< keep the convolutional trunk fixed for the first M updates
+  /// Each copied tensor becomes source_weight * source + (1 - source_weight) * the target's own
+  /// fresh initialisation ("shrink and perturb", Ash & Adams 2020: a network warm-started from
+  /// other data learns less well than a fresh one, and pulling its weights part of the way back
+  /// towards an initialisation restores that). The policy's log-std is copied unchanged. In
+  /// (0, 1]; 1: a plain copy.
+  double source_weight = 1.0;
 };
 
 /// Everything a training run needs besides the environments.
