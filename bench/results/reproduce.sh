@@ -27,7 +27,10 @@
 # seed 2 or 3, fine-tuned from transfer-stack's source, ~1 h 40 min each) and transfer-wide
 # (that pair with an 87-degree camera and its own simple-world source, ~2 h 30 min) and
 # transfer-warmup (after transfer-wide: its fine-tuning with a learning-rate warm-up, from its
-# source and from a source trained with the action bound, ~3 h) are run only when named.
+# source and from a source trained with the action bound, ~3 h) and transfer-warmup-seed2
+# (after transfer-wide: that warm-up fine-tuning against RPPO from scratch on training seed 2,
+# ~3 h) and transfer-shrink (after transfer-warmup: the warm-up fine-tuning from a source
+# blended with a fresh initialisation, --source-weight 0.8, ~2 h 30 min) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -267,6 +270,31 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/transfer_warmup_$y.png" --title "complex.json, 87-degree camera, the first 1.5M steps: fine-tuned with a warm-up vs from scratch" --y $y --window 200 --max-x 1500000 \
           "$out/wide-ft-4m=fine-tuned (transfer-wide)" "$out/wide-ft-warmup-4m=fine-tuned, warm-up" "$out/wide-ft-bound-4m=fine-tuned from a bounded source, warm-up" "$out/wide-scratch-4m=from scratch"
+      done ;;
+    transfer-warmup-seed2)
+      # after transfer-wide: transfer-warmup's fine-tuning (transfer-wide's source, a 100-update
+      # warm-up) against RPPO from scratch with the 87-degree camera, both on training seed 2,
+      # side by side, 4M-step budgets, one actor and one learner thread each, every 245th
+      # update's checkpoint and the final one evaluated twice
+      train wide-scratch-seed2-4m train --algo rppo "${obs[@]}" --camera-fov 87 --steps 4000000 "${pair_flags[@]}" --seed 2 &
+      lane_b=$!
+      train wide-ft-warmup-seed2-4m finetune --from "$out/wide-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2
+      wait $lane_b
+      evaluate_kept_twice "$worlds/complex.json" wide-ft-warmup-seed2-4m wide-scratch-seed2-4m
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_warmup_seed2_$y.png" --title "complex.json, 87-degree camera, training seed 2: fine-tuned with a warm-up vs from scratch" --y $y --window 200 \
+          "$out/wide-ft-warmup-seed2-4m=fine-tuned, warm-up" "$out/wide-scratch-seed2-4m=from scratch"
+      done ;;
+    transfer-shrink)
+      # after transfer-warmup: its warm-up fine-tuning from transfer-wide's source blended with
+      # the run's own fresh initialisation (--source-weight 0.8: shrink and perturb), otherwise
+      # the same run; 4M steps, one actor and one learner thread, every 245th update's
+      # checkpoint and the final one evaluated twice
+      train wide-ft-shrink-4m finetune --from "$out/wide-source/checkpoint.ckpt" --lr-warmup 100 --source-weight 0.8 --steps 4000000 "${stack_pair[@]}"
+      evaluate_kept_twice "$worlds/complex.json" wide-ft-shrink-4m
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_shrink_$y.png" --title "complex.json, 87-degree camera: fine-tuned from a shrunk source vs as it is vs from scratch" --y $y --window 200 \
+          "$out/wide-ft-shrink-4m=fine-tuned, source weight 0.8, warm-up" "$out/wide-ft-warmup-4m=fine-tuned, warm-up (transfer-warmup)" "$out/wide-scratch-4m=from scratch"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
