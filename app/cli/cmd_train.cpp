@@ -171,8 +171,16 @@ int RunTraining(Arguments& arguments, bool finetune) {
         run.trainer.transfer.source_checkpoint = *from;
       }
     }
-    run.trainer.transfer.freeze_trunk_updates = static_cast<int>(
-        arguments.Integer("--freeze-trunk", run.trainer.transfer.freeze_trunk_updates));
+    const long long freeze_trunk =
+        arguments.Integer("--freeze-trunk", run.trainer.transfer.freeze_trunk_updates);
+    RefuseChangeOnResume(arguments, have_run, out, "--freeze-trunk",
+                         freeze_trunk != run.trainer.transfer.freeze_trunk_updates,
+                         std::to_string(run.trainer.transfer.freeze_trunk_updates));
+    if (freeze_trunk < 0 || freeze_trunk > 1'000'000) {
+      throw InputError("asl finetune: --freeze-trunk must be in [0, 1000000] updates (got " +
+                       std::to_string(freeze_trunk) + ")");
+    }
+    run.trainer.transfer.freeze_trunk_updates = static_cast<int>(freeze_trunk);
     const double source_weight =
         arguments.Number("--source-weight", run.trainer.transfer.source_weight);
     RefuseChangeOnResume(arguments, have_run, out, "--source-weight",

@@ -212,6 +212,9 @@ TEST(CliTest, MalformedFlags) {
                     "run", "--source-weight", weight},
                    HasSubstr("--source-weight must be in (0, 1]"), dir);
   }
+  ExpectRejected({"finetune", "--from", policy, "--world", world, "--steps", "1000", "--out", "run",
+                  "--freeze-trunk", "-3"},
+                 HasSubstr("--freeze-trunk must be in [0, 1000000] updates (got -3)"), dir);
   ExpectRejected(
       {"train", "--world", world, "--steps", "1000", "--out", "run", "--source-weight", "0.8"},
       HasSubstr("unknown flag --source-weight"), dir);
@@ -321,6 +324,8 @@ TEST(CliTest, LrWarmupIsTheRunsAndAResumeKeepsIt) {
   EXPECT_NEAR(std::stod(values[column]), 3e-4 / 50, 1e-8);
   ExpectRejected({"finetune", "--out", "run", "--resume", "--lr-warmup", "10", "--steps", "512"},
                  HasSubstr("was started with --lr-warmup 50; drop --lr-warmup"), dir);
+  ExpectRejected({"finetune", "--out", "run", "--resume", "--freeze-trunk", "5", "--steps", "512"},
+                 HasSubstr("was started with --freeze-trunk 0; drop --freeze-trunk"), dir);
 }
 
 TEST(CliTest, FinetuneOntoMoreFramesInflatesTheFirstConvolution) {
