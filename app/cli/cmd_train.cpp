@@ -63,6 +63,19 @@ void RefuseChangeOnResume(const Arguments& arguments, bool have_run,
                    " to resume it, or start a new --out");
 }
 
+// A count of updates that shapes a run (a warm-up, a frozen trunk): in [0, 1000000], so that a
+// huge value cannot overflow the option's int, and refused on a resume that changes it.
+int UpdateCountFlag(Arguments& arguments, bool have_run, const std::filesystem::path& out,
+                    const std::string& flag, int current) {
+  const long long value = arguments.Integer(flag, current);
+  RefuseChangeOnResume(arguments, have_run, out, flag, value != current, std::to_string(current));
+  if (value < 0 || value > 1'000'000) {
+    throw InputError("asl " + arguments.command() + ": " + flag +
+                     " must be in [0, 1000000] updates (got " + std::to_string(value) + ")");
+  }
+  return static_cast<int>(value);
+}
+
 int RunTraining(Arguments& arguments, bool finetune) {
   const bool json_output = arguments.Switch("--json");
   const std::filesystem::path out =
@@ -143,17 +156,8 @@ int RunTraining(Arguments& arguments, bool finetune) {
                        action_bound != run.trainer.ppo.action_bound_coef,
                        nlohmann::json(run.trainer.ppo.action_bound_coef).dump());
   run.trainer.ppo.action_bound_coef = action_bound;
-  const long long warmup =
-      arguments.Integer("--lr-warmup", run.trainer.ppo.learning_rate_warmup_updates);
-  RefuseChangeOnResume(arguments, have_run, out, "--lr-warmup",
-                       warmup != run.trainer.ppo.learning_rate_warmup_updates,
-                       std::to_string(run.trainer.ppo.learning_rate_warmup_updates));
-  if (warmup < 0 || warmup > 1'000'000) {
-    throw InputError("asl " + arguments.command() +
-                     ": --lr-warmup must be in [0, 1000000] updates (got " +
-                     std::to_string(warmup) + ")");
-  }
-  run.trainer.ppo.learning_rate_warmup_updates = static_cast<int>(warmup);
+  run.trainer.ppo.learning_rate_warmup_updates = UpdateCountFlag(
+      arguments, have_run, out, "--lr-warmup", run.trainer.ppo.learning_rate_warmup_updates);
   run.trainer.run_dir = out.string();
   run.trainer.resume = resume;
 
@@ -171,16 +175,8 @@ int RunTraining(Arguments& arguments, bool finetune) {
         run.trainer.transfer.source_checkpoint = *from;
       }
     }
-    const long long freeze_trunk =
-        arguments.Integer("--freeze-trunk", run.trainer.transfer.freeze_trunk_updates);
-    RefuseChangeOnResume(arguments, have_run, out, "--freeze-trunk",
-                         freeze_trunk != run.trainer.transfer.freeze_trunk_updates,
-                         std::to_string(run.trainer.transfer.freeze_trunk_updates));
-    if (freeze_trunk < 0 || freeze_trunk > 1'000'000) {
-      throw InputError("asl finetune: --freeze-trunk must be in [0, 1000000] updates (got " +
-                       std::to_string(freeze_trunk) + ")");
-    }
-    run.trainer.transfer.freeze_trunk_updates = static_cast<int>(freeze_trunk);
+    run.trainer.transfer.freeze_trunk_updates = UpdateCountFlag(
+        arguments, have_run, out, "--freeze-trunk", run.trainer.transfer.freeze_trunk_updates);
     const double source_weight =
         arguments.Number("--source-weight", run.trainer.transfer.source_weight);
     RefuseChangeOnResume(arguments, have_run, out, "--source-weight",
