@@ -80,7 +80,7 @@ TEST(WorldIoTest, LoopPathIsClosed) {
 TEST(WorldIoTest, SaveThenLoadIsExact) {
   const auto folder = std::filesystem::temp_directory_path() / "asl_world_io_test";
   std::filesystem::create_directories(folder);
-  for (const char* name : {"simple.json", "complex.json", "unknown.json"}) {
+  for (const char* name : {"simple.json", "simple_moving.json", "complex.json", "unknown.json"}) {
     const WorldSpec first = LoadWorld(kWorldsDir / name);
     SaveWorld(first, folder / name);
     const WorldSpec second = LoadWorld(folder / name);
@@ -238,6 +238,37 @@ TEST(WorldIoTest, EveryShippedWorldLoadsAndMatchesTheIssue) {
   EXPECT_EQ(count_kind(ObstacleKind::kBox, false), 1);
   EXPECT_GE(count_kind(ObstacleKind::kColumn, true), 2);
   EXPECT_GT(complex.walls.size(), simple.walls.size());
+}
+
+// simple_moving.json is a transfer source: simple.json's room with moving columns added, and
+// nothing else changed, so that a fine-tuning from it differs from one from simple.json only
+// in what the source has seen move. Its columns move at complex.json's speeds.
+TEST(WorldIoTest, SimpleMovingIsTheSimpleRoomWithMovingColumns) {
+  const WorldSpec simple = LoadWorld(kWorldsDir / "simple.json");
+  const WorldSpec moving = LoadWorld(kWorldsDir / "simple_moving.json");
+  EXPECT_EQ(moving.bounds, simple.bounds);
+  EXPECT_EQ(moving.walls, simple.walls);
+  EXPECT_EQ(moving.robot_start, simple.robot_start);
+  std::vector<Obstacle> still;
+  int columns = 0;
+  for (const Obstacle& o : moving.obstacles) {
+    if (!o.motion.has_value()) {
+      still.push_back(o);
+      continue;
+    }
+    SCOPED_TRACE(o.name);
+    EXPECT_EQ(o.kind, ObstacleKind::kColumn);
+    EXPECT_GE(o.motion->speed_mps, 0.2);
+    EXPECT_LE(o.motion->speed_mps, 0.4);
+    ++columns;
+  }
+  EXPECT_EQ(still, simple.obstacles);
+  EXPECT_GE(columns, 2);
+  for (const Obstacle& o : LoadWorld(kWorldsDir / "complex.json").obstacles) {
+    if (!o.motion.has_value()) continue;
+    EXPECT_GE(o.motion->speed_mps, 0.2) << o.name;
+    EXPECT_LE(o.motion->speed_mps, 0.4) << o.name;
+  }
 }
 
 }  // namespace
