@@ -30,7 +30,10 @@
 # source and from a source trained with the action bound, ~3 h) and transfer-warmup-seed2
 # (after transfer-wide: that warm-up fine-tuning against RPPO from scratch on training seed 2,
 # ~3 h) and transfer-shrink (after transfer-warmup: the warm-up fine-tuning from a source
-# blended with a fresh initialisation, --source-weight 0.8, ~2 h 30 min) are run only when named.
+# blended with a fresh initialisation, --source-weight 0.8, ~2 h 30 min) and transfer-moving
+# (after transfer-wide and transfer-warmup-seed2: that warm-up fine-tuning on training seeds 1
+# and 2 from a source trained on simple_moving.json, simple.json's room with two moving
+# columns, ~3 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -295,6 +298,27 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/transfer_shrink_$y.png" --title "complex.json, 87-degree camera: fine-tuned from a shrunk source vs as it is vs from scratch" --y $y --window 200 \
           "$out/wide-ft-shrink-4m=fine-tuned, source weight 0.8, warm-up" "$out/wide-ft-warmup-4m=fine-tuned, warm-up (transfer-warmup)" "$out/wide-scratch-4m=from scratch"
+      done ;;
+    transfer-moving)
+      # after transfer-wide and transfer-warmup-seed2: a simple-world source that has seen
+      # obstacles move (simple_moving.json: simple.json's room and furniture with two columns
+      # moving at complex.json's speeds), trained with transfer-wide's source recipe, then
+      # fine-tuned with transfer-warmup's recipe on training seeds 1 and 2 side by side,
+      # against the runs from scratch of transfer-wide (seed 1) and transfer-warmup-seed2
+      # (seed 2); 4M-step budgets on complex.json, every 245th update's checkpoint and the
+      # final one evaluated twice
+      train moving-source train --world "$worlds/simple_moving.json" --algo rppo "${obs[@]}" --camera-fov 87 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      train moving-ft-4m finetune --from "$out/moving-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}" &
+      lane_b=$!
+      train moving-ft-seed2-4m finetune --from "$out/moving-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2
+      wait $lane_b
+      "$asl" eval --policy "$out/moving-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_moving-source.json"
+      evaluate_twice "$out/moving-source/checkpoint.ckpt" "$worlds/complex.json" moving-source-complex  # zero-shot
+      evaluate_kept_twice "$worlds/complex.json" moving-ft-4m moving-ft-seed2-4m
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_moving_$y.png" --title "complex.json, 87-degree camera: fine-tuned from a source that has seen columns move vs from scratch" --y $y --window 200 \
+          "$out/moving-ft-4m=fine-tuned from simple_moving.json, seed 1" "$out/wide-scratch-4m=from scratch, seed 1" \
+          "$out/moving-ft-seed2-4m=fine-tuned from simple_moving.json, seed 2" "$out/wide-scratch-seed2-4m=from scratch, seed 2"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
