@@ -316,7 +316,7 @@ for stage in "${stages[@]}"; do
       evaluate_twice "$out/moving-source/checkpoint.ckpt" "$worlds/complex.json" moving-source-complex  # zero-shot
       evaluate_kept_twice "$worlds/complex.json" moving-ft-4m moving-ft-seed2-4m
       for y in return collision; do
-        "$figures" curves --out "$out/transfer_moving_$y.png" --title "complex.json, 87-degree camera: fine-tuned from a source that has seen columns move vs from scratch" --y $y --window 200 \
+        "$figures" curves --out "$out/transfer_moving_$y.png" --title "complex.json, 87-degree camera, the first 2M steps: fine-tuned from a source that has seen columns move vs from scratch" --y $y --window 200 --max-x 2000000 \
           "$out/moving-ft-4m=fine-tuned from simple_moving.json, seed 1" "$out/wide-scratch-4m=from scratch, seed 1" \
           "$out/moving-ft-seed2-4m=fine-tuned from simple_moving.json, seed 2" "$out/wide-scratch-seed2-4m=from scratch, seed 2"
       done ;;
