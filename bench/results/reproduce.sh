@@ -313,6 +313,7 @@ for stage in "${stages[@]}"; do
       train moving-ft-seed2-4m finetune --from "$out/moving-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2
       wait $lane_b
       "$asl" eval --policy "$out/moving-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_moving-source.json"
+      "$asl" eval --policy "$out/moving-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_moving-source-simple.json"
       evaluate_twice "$out/moving-source/checkpoint.ckpt" "$worlds/complex.json" moving-source-complex  # zero-shot
       evaluate_kept_twice "$worlds/complex.json" moving-ft-4m moving-ft-seed2-4m
       for y in return collision; do
