@@ -21,10 +21,16 @@
 namespace asl::cli {
 namespace {
 
-// Set by SIGINT/SIGTERM; the training thread's callbacks turn it into a clean stop.
+// Set by SIGINT/SIGTERM; the training thread's callbacks turn it into a clean stop. The
+// signal's number is kept for the exit status: 128 + it, as a shell reports a process the
+// signal ended, so that `asl train ... && next` does not go on after a Ctrl-C.
 std::atomic<bool> g_stop_requested{false};
+std::atomic<int> g_stop_signal{0};
 
-void OnStopSignal(int) { g_stop_requested.store(true); }
+void OnStopSignal(int signal_number) {
+  g_stop_signal.store(signal_number);
+  g_stop_requested.store(true);
+}
 
 const char* const kTrainUsage =
     "  --world W                world file (e.g. assets/worlds/simple.json)\n"
@@ -331,7 +337,8 @@ int RunTraining(Arguments& arguments, bool finetune) {
         100.0 * result["learner_sgemm_fraction"].get<double>(),
         result["checkpoint"].get<std::string>().c_str());
   }
-  return 0;
+  const int stop_signal = g_stop_signal.load();
+  return summary.stopped && stop_signal != 0 ? 128 + stop_signal : 0;
 }
 
 const bool registered_train = RegisterCommand({

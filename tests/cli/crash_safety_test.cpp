@@ -1,7 +1,9 @@
 // Crash safety of `asl train`: a run killed with SIGKILL in the middle of its work resumes with
 // `--resume`, and the curve continues from the last checkpoint with only the updates since then
 // lost (dropped, never duplicated), no corrupt or stray file, and the requested total reached.
-// A damaged checkpoint is refused on resume and leaves the run folder as it was.
+// A damaged checkpoint is refused on resume and leaves the run folder as it was. SIGINT and
+// SIGTERM stop a run cleanly: a checkpoint of the last update, and the exit status a shell
+// gives a process the signal ended (128 + its number).
 #include <chrono>
 #include <csignal>
 #include <cstdint>
@@ -238,6 +240,52 @@ TEST(CrashSafetyTest, KilledRunResumesAndTheCurveContinues) {
       EXPECT_EQ(final_episodes[kept], row) << "episode " << kept << " was rewritten";
       ++kept;
     }
+  }
+}
+
+TEST(CrashSafetyTest, InterruptedRunStopsWithItsLastUpdateCheckpointedAndExitStatus128PlusSignal) {
+  for (const int signal_number : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(signal_number == SIGINT ? "SIGINT" : "SIGTERM");
+    const TempDir dir;
+    dir.Write("config.json", kConfig);
+    // checkpoints every 1000 updates: the one found after the stop is the stop's own
+    const std::vector<std::string> start = {"train",
+                                            "--world",
+                                            kSimpleWorld.string(),
+                                            "--steps",
+                                            std::to_string(kTotalSteps),
+                                            "--out",
+                                            "run",
+                                            "--checkpoint-every",
+                                            "1000",
+                                            "--envs",
+                                            "2",
+                                            "--camera",
+                                            "48x36",
+                                            "--max-steps",
+                                            "30",
+                                            "--config",
+                                            "config.json",
+                                            "--json"};
+    AslProcess process(start, dir.path());
+    const fs::path run = dir.path() / "run";
+    ASSERT_TRUE(WaitForRows(process, run / "updates.csv", 3)) << "the run ended too soon";
+    const Result r = process.Kill(signal_number);
+    ASSERT_TRUE(r.exited) << "ended by signal " << r.signal
+                          << " instead of a clean stop: " << r.err;
+    EXPECT_EQ(r.exit_code, 128 + signal_number);
+    const nlohmann::json summary = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(summary.at("stopped").get<bool>());
+    const auto updates = summary.at("updates").get<int64_t>();
+    EXPECT_GE(updates, 3);
+    EXPECT_LT(updates, 40) << "the run went to its end instead of stopping";
+    EXPECT_EQ(static_cast<int64_t>(Rows(run / "updates.csv").size()), updates);
+    EXPECT_EQ(asl::rl::LoadCheckpoint(run / "checkpoint.ckpt").progress.updates, updates);
+    EXPECT_EQ(TempDir::EntriesOf(run), kRunFiles);
+
+    const Result done = RunAsl({"train", "--out", "run", "--resume", "--json"}, dir.path());
+    ASSERT_TRUE(done.exited && done.exit_code == 0) << done.err;
+    EXPECT_FALSE(nlohmann::json::parse(done.out).at("stopped").get<bool>());
   }
 }
 
