@@ -48,6 +48,31 @@ const char* const kConfig = R"({
 const std::set<std::string> kRunFiles = {"checkpoint.ckpt", "episodes.csv", "updates.csv",
                                          "run.json"};
 
+// `asl train` for the small run in a folder holding kConfig as config.json, its checkpoint
+// written every `checkpoint_every` updates.
+std::vector<std::string> SmallRunArgs(int checkpoint_every) {
+  return {"train",
+          "--world",
+          kSimpleWorld.string(),
+          "--steps",
+          std::to_string(kTotalSteps),
+          "--out",
+          "run",
+          "--checkpoint-every",
+          std::to_string(checkpoint_every),
+          "--envs",
+          "2",
+          "--seed",
+          "3",
+          "--camera",
+          "48x36",
+          "--max-steps",
+          "30",
+          "--config",
+          "config.json",
+          "--json"};
+}
+
 // The complete data rows of a CSV (the header and a last line without its newline left out).
 std::vector<std::string> Rows(const fs::path& path) {
   std::vector<std::string> rows;
@@ -149,26 +174,7 @@ void ExpectDamagedResumeRefused(const TempDir& dir, const std::string& name, Dam
 TEST(CrashSafetyTest, KilledRunResumesAndTheCurveContinues) {
   const TempDir dir;
   dir.Write("config.json", kConfig);
-  const std::vector<std::string> start = {"train",
-                                          "--world",
-                                          kSimpleWorld.string(),
-                                          "--steps",
-                                          std::to_string(kTotalSteps),
-                                          "--out",
-                                          "run",
-                                          "--checkpoint-every",
-                                          "1",
-                                          "--envs",
-                                          "2",
-                                          "--seed",
-                                          "3",
-                                          "--camera",
-                                          "48x36",
-                                          "--max-steps",
-                                          "30",
-                                          "--config",
-                                          "config.json",
-                                          "--json"};
+  const std::vector<std::string> start = SmallRunArgs(1);
   const std::vector<std::string> resume = {"train", "--out", "run", "--resume", "--json"};
 
   // 1. kill the fresh run after its third update
@@ -249,25 +255,7 @@ TEST(CrashSafetyTest, InterruptedRunStopsWithItsLastUpdateCheckpointedAndExitSta
     const TempDir dir;
     dir.Write("config.json", kConfig);
     // checkpoints every 1000 updates: the one found after the stop is the stop's own
-    const std::vector<std::string> start = {"train",
-                                            "--world",
-                                            kSimpleWorld.string(),
-                                            "--steps",
-                                            std::to_string(kTotalSteps),
-                                            "--out",
-                                            "run",
-                                            "--checkpoint-every",
-                                            "1000",
-                                            "--envs",
-                                            "2",
-                                            "--camera",
-                                            "48x36",
-                                            "--max-steps",
-                                            "30",
-                                            "--config",
-                                            "config.json",
-                                            "--json"};
-    AslProcess process(start, dir.path());
+    AslProcess process(SmallRunArgs(1000), dir.path());
     const fs::path run = dir.path() / "run";
     ASSERT_TRUE(WaitForRows(process, run / "updates.csv", 3)) << "the run ended too soon";
     const Result r = process.Kill(signal_number);
