@@ -34,8 +34,8 @@
 # (after transfer-wide and transfer-warmup-seed2: that warm-up fine-tuning on training seeds 1
 # and 2 from a source trained on simple_moving.json, simple.json's room with two moving
 # columns, ~3 h) and transfer-moving-stack (transfer-moving's seed-1 fine-tuning with three
-# stacked frames, its source and a run from scratch trained with them too, ~2 h 30 min) are
-# run only when named.
+# stacked frames, its source and a run from scratch trained with them too, then the pair on
+# training seed 2, ~5 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -329,16 +329,21 @@ for stage in "${stages[@]}"; do
       # seen over 0.4 s), fine-tuned with transfer-warmup's recipe (it keeps the source's three
       # frames), beside RPPO from scratch with the same camera and frames; training seed 1,
       # 4M-step budgets on complex.json, every 245th update's checkpoint and the final one
-      # evaluated twice
+      # evaluated twice; then the pair on training seed 2
       train moving-stack-scratch-4m train --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 4000000 "${stack_pair[@]}" &
       lane_b=$!
       train moving-stack-source train --world "$worlds/simple_moving.json" --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
       train moving-stack-ft-4m finetune --from "$out/moving-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
       wait $lane_b
+      # the same pair on training seed 2 (the fine-tuning from the same source)
+      train moving-stack-scratch-seed2-4m train --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 4000000 "${pair_flags[@]}" --seed 2 &
+      lane_b=$!
+      train moving-stack-ft-seed2-4m finetune --from "$out/moving-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2
+      wait $lane_b
       "$asl" eval --policy "$out/moving-stack-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_moving-stack-source.json"
       "$asl" eval --policy "$out/moving-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_moving-stack-source-simple.json"
       evaluate_twice "$out/moving-stack-source/checkpoint.ckpt" "$worlds/complex.json" moving-stack-source-complex  # zero-shot
-      evaluate_kept_twice "$worlds/complex.json" moving-stack-ft-4m moving-stack-scratch-4m
+      evaluate_kept_twice "$worlds/complex.json" moving-stack-ft-4m moving-stack-scratch-4m moving-stack-ft-seed2-4m moving-stack-scratch-seed2-4m
       for y in return collision; do
         "$figures" curves --out "$out/transfer_moving_stack_$y.png" --title "complex.json, 87-degree camera, three frames: fine-tuned from a source that has seen columns move vs from scratch" --y $y --window 200 \
           "$out/moving-stack-ft-4m=fine-tuned from simple_moving.json, 3 frames" "$out/moving-stack-scratch-4m=from scratch, 3 frames"
