@@ -35,7 +35,9 @@
 # and 2 from a source trained on simple_moving.json, simple.json's room with two moving
 # columns, ~3 h) and transfer-moving-stack (transfer-moving's seed-1 fine-tuning with three
 # stacked frames, its source and a run from scratch trained with them too, then the pair on
-# training seed 2, ~5 h) are run only when named.
+# training seed 2, ~5 h) and transfer-static-stack (after transfer-moving-stack: its seed-1
+# fine-tuning from a three-frame source trained on the static simple.json instead, against its
+# run from scratch, ~2 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build and
 # thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
@@ -347,6 +349,20 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/transfer_moving_stack_$y.png" --title "complex.json, 87-degree camera, three frames: fine-tuned from a source that has seen columns move vs from scratch" --y $y --window 200 \
           "$out/moving-stack-ft-4m=fine-tuned from simple_moving.json, 3 frames" "$out/moving-stack-scratch-4m=from scratch, 3 frames"
+      done ;;
+    transfer-static-stack)
+      # after transfer-moving-stack: its seed-1 fine-tuning from a three-frame source trained on
+      # the static simple.json (the world the paper transfers from) with the 87-degree camera,
+      # the source's recipe otherwise; so it says whether it is the source's moving columns or
+      # its three frames that carry over; against transfer-moving-stack's run from scratch
+      train static-stack-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      train static-stack-ft-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
+      "$asl" eval --policy "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_static-stack-source.json"
+      evaluate_twice "$out/static-stack-source/checkpoint.ckpt" "$worlds/complex.json" static-stack-source-complex  # zero-shot
+      evaluate_kept_twice "$worlds/complex.json" static-stack-ft-4m
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_static_stack_$y.png" --title "complex.json, 87-degree camera, three frames: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+          "$out/static-stack-ft-4m=fine-tuned from simple.json, 3 frames" "$out/moving-stack-scratch-4m=from scratch, 3 frames"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
