@@ -39,8 +39,10 @@
 # fine-tuning from a three-frame source trained on the static simple.json instead, against its
 # run from scratch, ~2 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
-# Every run is seeded (seed 1): the same commands give the same curves on the same build and
-# thread counts. On 2 cores the whole set takes a few hours; each stage can be run alone and a
+# Every run is seeded (seed 1): the same commands give the same curves on the same build,
+# thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
+# and other kernels round differently, so on another machine a training run can drift onto
+# another curve, as another seed would (docs/RESULTS.md, transfer-static-stack). On 2 cores the whole set takes a few hours; each stage can be run alone and a
 # stopped training resumes with the same command (--resume).
 set -euo pipefail
 build=${1:?build folder with app/asl}
