@@ -42,8 +42,9 @@
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
 # and other kernels round differently, so on another machine a training run can drift onto
-# another curve, as another seed would (docs/RESULTS.md, transfer-static-stack). On 2 cores the whole set takes a few hours; each stage can be run alone and a
-# stopped training resumes with the same command (--resume).
+# another curve, as another seed would (docs/RESULTS.md, transfer-static-stack). On 2 cores
+# the whole set takes a few hours; each stage can be run alone and a stopped training resumes
+# with the same command (--resume).
 set -euo pipefail
 build=${1:?build folder with app/asl}
 out=${2:?output folder}

@@ -73,6 +73,9 @@ std::vector<std::string> SmallRunArgs(int checkpoint_every) {
           "--json"};
 }
 
+// `asl train` resuming the small run to its end.
+const std::vector<std::string> kResumeArgs = {"train", "--out", "run", "--resume", "--json"};
+
 // The complete data rows of a CSV (the header and a last line without its newline left out).
 std::vector<std::string> Rows(const fs::path& path) {
   std::vector<std::string> rows;
@@ -175,7 +178,6 @@ TEST(CrashSafetyTest, KilledRunResumesAndTheCurveContinues) {
   const TempDir dir;
   dir.Write("config.json", kConfig);
   const std::vector<std::string> start = SmallRunArgs(1);
-  const std::vector<std::string> resume = {"train", "--out", "run", "--resume", "--json"};
 
   // 1. kill the fresh run after its third update
   const Killed first = StartAndKill(start, dir, 3);
@@ -191,12 +193,12 @@ TEST(CrashSafetyTest, KilledRunResumesAndTheCurveContinues) {
 
   // 3. resume, and kill again three updates past the checkpoint
   const Killed second =
-      StartAndKill(resume, dir, static_cast<size_t>(first.checkpoint_updates) + 3);
+      StartAndKill(kResumeArgs, dir, static_cast<size_t>(first.checkpoint_updates) + 3);
   ASSERT_FALSE(HasFailure());
   EXPECT_GT(second.checkpoint_updates, first.checkpoint_updates);
 
   // 4. resume to the end
-  const Result done = RunAsl(resume, dir.path());
+  const Result done = RunAsl(kResumeArgs, dir.path());
   ASSERT_TRUE(done.exited && done.exit_code == 0) << done.err;
   const nlohmann::json summary = nlohmann::json::parse(done.out);
   EXPECT_TRUE(summary.at("resumed").get<bool>());
@@ -271,7 +273,7 @@ TEST(CrashSafetyTest, InterruptedRunStopsWithItsLastUpdateCheckpointedAndExitSta
     EXPECT_EQ(asl::rl::LoadCheckpoint(run / "checkpoint.ckpt").progress.updates, updates);
     EXPECT_EQ(TempDir::EntriesOf(run), kRunFiles);
 
-    const Result done = RunAsl({"train", "--out", "run", "--resume", "--json"}, dir.path());
+    const Result done = RunAsl(kResumeArgs, dir.path());
     ASSERT_TRUE(done.exited && done.exit_code == 0) << done.err;
     EXPECT_FALSE(nlohmann::json::parse(done.out).at("stopped").get<bool>());
   }
