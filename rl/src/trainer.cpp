@@ -129,8 +129,8 @@ struct Trainer::Impl {
     }
   }
 
-  void StateOf(const EnvSlot& slot, const std::vector<float>& state, float* out) const {
-    (void)slot;
+  /// Copies the policy's state input (input.state_size floats, none without --state) to out.
+  void CopyStateInput(const std::vector<float>& state, float* out) const {
     if (input.state_size > 0) std::copy_n(state.data(), input.state_size, out);
   }
 
@@ -245,8 +245,6 @@ RunSummary Trainer::Impl::Run() {
     for (int n = worker; n < n_envs; n += pool->workers()) ResetSlot(slots[n]);
   };
   pool->Run(reset_all_task);
-  const std::array<float, 2> no_log_std{};
-  (void)no_log_std;
 
   while (true) {
     TrainingProgress start;
@@ -278,7 +276,7 @@ RunSummary Trainer::Impl::Run() {
       for (int n = 0; n < n_envs; ++n) {
         std::copy(slots[n].stacked.begin(), slots[n].stacked.end(),
                   images.begin() + (base + n) * image_size);
-        StateOf(slots[n], slots[n].obs.state, states.data() + (base + n) * s);
+        CopyStateInput(slots[n].obs.state, states.data() + (base + n) * s);
       }
       agent->Act(images.data() + base * image_size, states.data() + base * s, n_envs,
                  batch_mean.data(), batch_value.data());
@@ -313,7 +311,7 @@ RunSummary Trainer::Impl::Run() {
           const EnvSlot& slot = slots[truncated_envs[i]];
           std::copy(slot.final_stacked.begin(), slot.final_stacked.end(),
                     final_images.begin() + static_cast<size_t>(i) * image_size);
-          StateOf(slot, slot.final_state, final_states.data() + static_cast<size_t>(i) * s);
+          CopyStateInput(slot.final_state, final_states.data() + static_cast<size_t>(i) * s);
         }
         agent->Act(final_images.data(), final_states.data(), count, final_mean.data(),
                    final_value.data());
@@ -347,17 +345,15 @@ RunSummary Trainer::Impl::Run() {
     }
 
     // bootstrap values after the rollout, GAE
-    const size_t last = static_cast<size_t>(t_steps) * n_envs;
     std::vector<float> last_images(static_cast<size_t>(n_envs) * image_size);
     std::vector<float> last_states(static_cast<size_t>(n_envs) * s);
     for (int n = 0; n < n_envs; ++n) {
       std::copy(slots[n].stacked.begin(), slots[n].stacked.end(),
                 last_images.begin() + static_cast<size_t>(n) * image_size);
-      StateOf(slots[n], slots[n].obs.state, last_states.data() + static_cast<size_t>(n) * s);
+      CopyStateInput(slots[n].obs.state, last_states.data() + static_cast<size_t>(n) * s);
     }
     agent->Act(last_images.data(), last_states.data(), n_envs, batch_mean.data(),
                gae.last_values.data());
-    (void)last;
     ComputeGae(gae, options.ppo.gamma, options.ppo.gae_lambda, advantages, returns);
 
     // learn, with both cores while the actors idle
