@@ -37,8 +37,8 @@
 # stacked frames, its source and a run from scratch trained with them too, then the pair on
 # training seed 2, ~5 h) and transfer-static-stack (after transfer-moving-stack: its seed-1
 # fine-tuning from a three-frame source trained on the static simple.json instead, against its
-# run from scratch, then that fine-tuning on training seed 2 against its seed-2 run from
-# scratch, ~4 h) are run only when named.
+# run from scratch, and beside it that fine-tuning on training seed 2 against its seed-2 run
+# from scratch, ~3 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -358,11 +358,13 @@ for stage in "${stages[@]}"; do
       # after transfer-moving-stack: its seed-1 fine-tuning from a three-frame source trained on
       # the static simple.json (the world the paper transfers from) with the 87-degree camera,
       # the source's recipe otherwise; so it says whether it is the source's moving columns or
-      # its three frames that carry over; against transfer-moving-stack's run from scratch; then
-      # the fine-tuning on training seed 2, against transfer-moving-stack's seed-2 run from scratch
+      # its three frames that carry over; against transfer-moving-stack's run from scratch; and
+      # beside it the fine-tuning on training seed 2, against transfer-moving-stack's seed-2 one
       train static-stack-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      train static-stack-ft-seed2-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2 &
+      lane_b=$!
       train static-stack-ft-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
-      train static-stack-ft-seed2-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2
+      wait $lane_b
       "$asl" eval --policy "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_static-stack-source.json"
       evaluate_twice "$out/static-stack-source/checkpoint.ckpt" "$worlds/complex.json" static-stack-source-complex  # zero-shot
       evaluate_kept_twice "$worlds/complex.json" static-stack-ft-4m static-stack-ft-seed2-4m
