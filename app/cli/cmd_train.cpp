@@ -54,6 +54,9 @@ const char* const kTrainUsage =
 const char* const kFinetuneExtraUsage =
     "  --from CKPT              source checkpoint (e.g. runs/simple/checkpoint.ckpt)\n"
     "  --freeze-trunk M         keep the conv trunk fixed for the first M updates (default 0)\n"
+    "  --critic-warmup M        train only the critic for the first M updates: the policy\n"
+    "                           collects as copied while the critic learns the new world\n"
+    "                           (transfer.critic_warmup_updates; default 0)\n"
     "  --source-weight W        start from W * source + (1 - W) * a fresh initialisation\n"
     "                           (shrink and perturb; the log-std as copied; default 1)\n";
 
@@ -183,6 +186,8 @@ int RunTraining(Arguments& arguments, bool finetune) {
     }
     run.trainer.transfer.freeze_trunk_updates = UpdateCountFlag(
         arguments, have_run, out, "--freeze-trunk", run.trainer.transfer.freeze_trunk_updates);
+    run.trainer.transfer.critic_warmup_updates = UpdateCountFlag(
+        arguments, have_run, out, "--critic-warmup", run.trainer.transfer.critic_warmup_updates);
     const double source_weight =
         arguments.Number("--source-weight", run.trainer.transfer.source_weight);
     RefuseChangeOnResume(arguments, have_run, out, "--source-weight",

@@ -278,6 +278,8 @@ TrainerSettingsDialog::TrainerSettingsDialog(const rl::TrainerOptions& options, 
       QStringLiteral("the checkpoint is also written at the end and on stop"));
   row(QStringLiteral("Fine-tune: freeze trunk (updates)"), AddInt("freeze_trunk_updates"),
       QStringLiteral("transfer warm-up: keep the conv trunk fixed for the first M updates"));
+  row(QStringLiteral("Fine-tune: critic warm-up (updates)"), AddInt("critic_warmup_updates"),
+      QStringLiteral("train only the critic for the first M updates; the policy stays as copied"));
   row(QStringLiteral("Fine-tune: weight of the source"), AddDouble("source_weight", 3),
       QStringLiteral("start from W·source + (1 − W)·fresh weights (shrink and perturb); 1: copy"));
   error_ = ErrorLabel();
@@ -348,6 +350,7 @@ void TrainerSettingsDialog::SetOptions(const rl::TrainerOptions& options) {
   int_field("learner_threads")->setValue(options.learner_threads);
   int_field("checkpoint_every_updates")->setValue(options.checkpoint_every_updates);
   int_field("freeze_trunk_updates")->setValue(options.transfer.freeze_trunk_updates);
+  int_field("critic_warmup_updates")->setValue(options.transfer.critic_warmup_updates);
   double_field("source_weight")->setValue(options.transfer.source_weight);
   ShowError(error_, QString());
 }
@@ -376,6 +379,7 @@ rl::TrainerOptions TrainerSettingsDialog::options() const {
   options.learner_threads = int_field("learner_threads")->value();
   options.checkpoint_every_updates = int_field("checkpoint_every_updates")->value();
   options.transfer.freeze_trunk_updates = int_field("freeze_trunk_updates")->value();
+  options.transfer.critic_warmup_updates = int_field("critic_warmup_updates")->value();
   options.transfer.source_weight = double_field("source_weight")->value();
   return options;
 }

@@ -53,6 +53,7 @@ struct Agent::Impl {
   std::vector<std::string> names;     // parameter names, in registration order
   std::vector<torch::Tensor> params;  // the same parameters
   std::vector<bool> is_trunk;
+  std::vector<bool> is_critic;  // the critic's own MLP ("net.critic.*")
   AdamState adam;
 
   void ResetOptimizer() { adam.Reset(params); }
@@ -87,9 +88,13 @@ struct Agent::Impl {
     adam.steps = saved.adam.steps;
   }
 
-  void AdamStep(double learning_rate, bool freeze_trunk) {
-    adam.Step(params, is_trunk, freeze_trunk, learning_rate, ppo.adam_beta1, ppo.adam_beta2,
-              ppo.adam_epsilon);
+  // The parameters an update with `schedule` leaves untouched.
+  std::vector<bool> Frozen(const UpdateSchedule& schedule) const {
+    std::vector<bool> frozen(params.size(), false);
+    for (size_t i = 0; i < params.size(); ++i) {
+      frozen[i] = (schedule.freeze_trunk && is_trunk[i]) || (schedule.critic_only && !is_critic[i]);
+    }
+    return frozen;
   }
 };
 
@@ -104,6 +109,7 @@ Agent::Agent(const NetworkOptions& network, const PpoOptions& ppo, const Network
     impl_->names.push_back("net." + item.key());
     impl_->params.push_back(item.value());
     impl_->is_trunk.push_back(item.key().rfind("conv", 0) == 0);
+    impl_->is_critic.push_back(item.key().rfind("critic.", 0) == 0);
   }
   impl_->ResetOptimizer();
 }
@@ -192,6 +198,7 @@ LearnerStats Agent::Update(const RolloutView& r, const UpdateSchedule& schedule,
   // a blow-up anywhere in the update (a NaN reward, an overflowing ratio, weights gone bad in
   // an earlier minibatch) puts everything back as it was before the update
   const Impl::Saved before = im.Save();
+  const std::vector<bool> frozen = im.Frozen(schedule);
   for (std::vector<int64_t>& indices : minibatches) {
     const torch::Tensor index =
         torch::from_blob(indices.data(), {static_cast<int64_t>(indices.size())}, torch::kLong);
@@ -206,10 +213,9 @@ LearnerStats Agent::Update(const RolloutView& r, const UpdateSchedule& schedule,
       if (p.grad().defined()) p.mutable_grad().zero_();
     }
     loss.total.backward();
-    if (schedule.freeze_trunk) {
-      for (size_t i = 0; i < im.params.size(); ++i) {
-        if (im.is_trunk[i] && im.params[i].grad().defined()) im.params[i].mutable_grad().zero_();
-      }
+    // frozen parameters neither move nor count towards the clipped gradient norm
+    for (size_t i = 0; i < im.params.size(); ++i) {
+      if (frozen[i] && im.params[i].grad().defined()) im.params[i].mutable_grad().zero_();
     }
     const double max_norm = im.ppo.max_grad_norm > 0 ? im.ppo.max_grad_norm : 1e30;
     const double grad_norm = torch::nn::utils::clip_grad_norm_(im.params, max_norm);
@@ -222,7 +228,8 @@ LearnerStats Agent::Update(const RolloutView& r, const UpdateSchedule& schedule,
       stats.undone_steps = stats.gradient_steps;
       break;
     }
-    im.AdamStep(schedule.learning_rate, schedule.freeze_trunk);
+    im.adam.Step(im.params, frozen, schedule.learning_rate, im.ppo.adam_beta1, im.ppo.adam_beta2,
+                 im.ppo.adam_epsilon);
     ++stats.gradient_steps;
     GradientStepStats step;
     step.step = stats.gradient_steps;

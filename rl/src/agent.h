@@ -34,6 +34,9 @@ struct UpdateSchedule {
   double clip_epsilon = 0.2;
   double learning_rate = 3e-4;
   bool freeze_trunk = false;  ///< leave the convolutional trunk untouched (transfer warm-up)
+  /// train only the critic's MLP (TransferOptions::critic_warmup_updates): everything the
+  /// policy's output depends on stays untouched
+  bool critic_only = false;
 };
 
 /// Averages over the gradient steps of one update.

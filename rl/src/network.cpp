@@ -423,12 +423,11 @@ void AdamState::Reset(const std::vector<torch::Tensor>& params) {
   steps.assign(params.size(), 0);
 }
 
-void AdamState::Step(const std::vector<torch::Tensor>& params, const std::vector<bool>& is_trunk,
-                     bool freeze_trunk, double learning_rate, double beta1, double beta2,
-                     double epsilon) {
+void AdamState::Step(const std::vector<torch::Tensor>& params, const std::vector<bool>& frozen,
+                     double learning_rate, double beta1, double beta2, double epsilon) {
   torch::NoGradGuard no_grad;
   for (size_t i = 0; i < params.size(); ++i) {
-    if (freeze_trunk && is_trunk[i]) continue;
+    if (frozen[i]) continue;
     const torch::Tensor& grad = params[i].grad();
     if (!grad.defined()) continue;
     const int64_t t = ++steps[i];

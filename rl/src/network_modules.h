@@ -24,9 +24,9 @@ struct AdamState {
 
   /// Zero moments and steps for `params`.
   void Reset(const std::vector<torch::Tensor>& params);
-  /// One step on every parameter with a gradient, except the trunk's when `freeze_trunk`.
-  void Step(const std::vector<torch::Tensor>& params, const std::vector<bool>& is_trunk,
-            bool freeze_trunk, double learning_rate, double beta1, double beta2, double epsilon);
+  /// One step on every parameter with a gradient, except those marked `frozen`.
+  void Step(const std::vector<torch::Tensor>& params, const std::vector<bool>& frozen,
+            double learning_rate, double beta1, double beta2, double epsilon);
 };
 
 /// A float copy of `tensor` under `name`, for checkpoints.

@@ -156,6 +156,13 @@ void Validate(const TrainerOptions& o) {
         "d3qn.epsilon_decay_fraction", "must be in [0, 1]", d.epsilon_decay_fraction);
   Check(o.transfer.freeze_trunk_updates >= 0, "transfer.freeze_trunk_updates", "must be >= 0",
         o.transfer.freeze_trunk_updates);
+  Check(o.transfer.critic_warmup_updates >= 0, "transfer.critic_warmup_updates", "must be >= 0",
+        o.transfer.critic_warmup_updates);
+  if (n.algo == Algo::kD3qn && o.transfer.critic_warmup_updates > 0) {
+    throw InputError(
+        "transfer.critic_warmup_updates: d3qn has no critic to warm up; set it to 0 (or use "
+        "transfer.freeze_trunk_updates)");
+  }
   Check(o.transfer.source_weight > 0 && o.transfer.source_weight <= 1, "transfer.source_weight",
         "must be in (0, 1] (1: copy the source as it is)", o.transfer.source_weight);
 }
@@ -236,6 +243,7 @@ nlohmann::json ToJson(const TrainerOptions& o) {
       {"transfer",
        {{"source_checkpoint", o.transfer.source_checkpoint},
         {"freeze_trunk_updates", o.transfer.freeze_trunk_updates},
+        {"critic_warmup_updates", o.transfer.critic_warmup_updates},
         {"source_weight", o.transfer.source_weight}}},
   };
 }
@@ -354,6 +362,8 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
     o.transfer.source_checkpoint = t.String("source_checkpoint", o.transfer.source_checkpoint);
     o.transfer.freeze_trunk_updates =
         static_cast<int>(t.Integer("freeze_trunk_updates", o.transfer.freeze_trunk_updates));
+    o.transfer.critic_warmup_updates =
+        static_cast<int>(t.Integer("critic_warmup_updates", o.transfer.critic_warmup_updates));
     o.transfer.source_weight = t.Number("source_weight", o.transfer.source_weight);
     t.Finish();
   }

@@ -30,8 +30,8 @@ struct QAgent::Impl {
   void ResetOptimizer() { adam.Reset(params); }
 
   void AdamStep(double learning_rate, bool freeze_trunk) {
-    adam.Step(params, is_trunk, freeze_trunk, learning_rate, d3qn.adam_beta1, d3qn.adam_beta2,
-              d3qn.adam_epsilon);
+    const std::vector<bool> frozen = freeze_trunk ? is_trunk : std::vector<bool>(params.size());
+    adam.Step(params, frozen, learning_rate, d3qn.adam_beta1, d3qn.adam_beta2, d3qn.adam_epsilon);
   }
 
   torch::Tensor Wrap(const float* data, std::vector<int64_t> shape) const {

@@ -364,8 +364,11 @@ RunSummary Trainer::Impl::Run() {
     schedule.learning_rate = LinearSchedule(options.ppo.learning_rate,
                                             options.ppo.learning_rate_final, schedule_progress) *
                              WarmupFactor(start.updates, options.ppo.learning_rate_warmup_updates);
-    schedule.freeze_trunk = !options.transfer.source_checkpoint.empty() &&
-                            start.updates < options.transfer.freeze_trunk_updates;
+    const bool transferring = !options.transfer.source_checkpoint.empty();
+    schedule.critic_only = transferring && start.updates < options.transfer.critic_warmup_updates;
+    // the critic-only updates leave the trunk untouched too, and updates.csv says so
+    schedule.freeze_trunk = schedule.critic_only ||
+                            (transferring && start.updates < options.transfer.freeze_trunk_updates);
     internal::RolloutView view;
     view.size = static_cast<int>(k);
     view.images = images.data();

@@ -215,6 +215,12 @@ TEST(CliTest, MalformedFlags) {
   ExpectRejected({"finetune", "--from", policy, "--world", world, "--steps", "1000", "--out", "run",
                   "--freeze-trunk", "-3"},
                  HasSubstr("--freeze-trunk must be in [0, 1000000] updates (got -3)"), dir);
+  ExpectRejected({"finetune", "--from", policy, "--world", world, "--steps", "1000", "--out", "run",
+                  "--critic-warmup", "-1"},
+                 HasSubstr("--critic-warmup must be in [0, 1000000] updates (got -1)"), dir);
+  ExpectRejected(
+      {"train", "--world", world, "--steps", "1000", "--out", "run", "--critic-warmup", "10"},
+      HasSubstr("unknown flag --critic-warmup"), dir);
   ExpectRejected(
       {"train", "--world", world, "--steps", "1000", "--out", "run", "--source-weight", "0.8"},
       HasSubstr("unknown flag --source-weight"), dir);

@@ -28,6 +28,7 @@ TEST(OptionsTest, JsonRoundTripKeepsEveryField) {
   o.ppo.learning_rate_warmup_updates = 100;
   o.transfer.source_checkpoint = "a/b.ckpt";
   o.transfer.freeze_trunk_updates = 7;
+  o.transfer.critic_warmup_updates = 30;
   o.transfer.source_weight = 0.75;
   const TrainerOptions back = TrainerOptionsFromJson(ToJson(o), "test");
   EXPECT_EQ(ToJson(back), ToJson(o));
@@ -64,6 +65,14 @@ TEST(OptionsTest, ValidateNamesTheField) {
                 ThrowsMessage<InputError>(HasSubstr("transfer.source_weight")))
         << weight;
   }
+  TrainerOptions s;
+  s.transfer.critic_warmup_updates = -1;
+  EXPECT_THAT([&] { Validate(s); },
+              ThrowsMessage<InputError>(HasSubstr("transfer.critic_warmup_updates")));
+  TrainerOptions t;
+  t.network.algo = Algo::kD3qn;
+  t.transfer.critic_warmup_updates = 10;
+  EXPECT_THAT([&] { Validate(t); }, ThrowsMessage<InputError>(HasSubstr("d3qn has no critic")));
 }
 
 // Every trainer config shipped with the repository (bench/results/configs, used by

@@ -355,6 +355,63 @@ TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
   EXPECT_NE(after.at("net.actor.0.weight"), before.at("net.actor.0.weight"));
 }
 
+TEST(TrainerTest, CriticWarmupTrainsOnlyTheCriticThenEverything) {
+  const auto source_dir = TempDir("critic_warmup_source");
+  TrainerOptions source = SmallRun(1);
+  source.run_dir = source_dir.string();
+  Trainer(source, Factory()).Run();
+  const auto source_file = source_dir / Trainer::kCheckpointFile;
+  const auto tensors_of = [](const std::filesystem::path& file) {
+    std::map<std::string, std::vector<float>> values;
+    for (const NamedTensor& t : LoadCheckpoint(file).tensors) {
+      if (t.name.rfind("net.", 0) == 0) values[t.name] = t.values;  // not the optimiser's
+    }
+    return values;
+  };
+  const auto is_critic = [](const std::string& name) { return name.rfind("net.critic.", 0) == 0; };
+
+  const auto target_dir = TempDir("critic_warmup_target");
+  TrainerOptions target = SmallRun(2);
+  target.seed = 11;
+  target.run_dir = target_dir.string();
+  target.transfer.source_checkpoint = source_file.string();
+  target.transfer.critic_warmup_updates = 2;
+  std::vector<bool> frozen;
+  std::vector<double> kl;
+  const auto record = [&](const UpdateStats& u) {
+    frozen.push_back(u.trunk_frozen);
+    kl.push_back(u.approx_kl);
+  };
+  Trainer(target, Factory(), {.on_episode = {}, .on_update = record, .on_gradient_step = {}}).Run();
+  const auto before = tensors_of(source_file);
+  const auto warmed = tensors_of(target_dir / Trainer::kCheckpointFile);
+  int critic_changed = 0;
+  for (const auto& [name, values] : before) {
+    if (is_critic(name)) {
+      critic_changed += warmed.at(name) != values;
+    } else {
+      // bit for bit: the policy the warm-up collects with is the source's
+      EXPECT_EQ(warmed.at(name), values) << name;
+    }
+  }
+  EXPECT_GT(critic_changed, 0);
+  EXPECT_EQ(frozen, (std::vector<bool>{true, true}));
+  // the policy never moved, so every minibatch saw the rollout's own probabilities
+  for (double k : kl) EXPECT_NEAR(k, 0.0, 1e-6);
+
+  // the update after the warm-up trains the whole network
+  TrainerOptions resume = target;
+  resume.resume = true;
+  resume.total_steps = SmallRun(3).total_steps;
+  Trainer(resume, Factory(), {.on_episode = {}, .on_update = record, .on_gradient_step = {}}).Run();
+  const auto after = tensors_of(target_dir / Trainer::kCheckpointFile);
+  EXPECT_NE(after.at("net.actor.0.weight"), warmed.at("net.actor.0.weight"));
+  EXPECT_NE(after.at("net.conv1.weight"), warmed.at("net.conv1.weight"));
+  EXPECT_NE(after.at("net.log_std"), warmed.at("net.log_std"));
+  EXPECT_EQ(frozen, (std::vector<bool>{true, true, false}));
+  EXPECT_GT(kl.back(), 0.0);
+}
+
 TEST(TrainerTest, SourceWeightBlendsTheCopiedNetworkWithTheRunsOwnInitialisation) {
   // two fine-tunings of one source that differ only in transfer.source_weight, the trunk frozen
   // all along: each run's conv1 is w * source + (1 - w) * fresh, with the same fresh weights

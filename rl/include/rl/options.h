@@ -144,6 +144,12 @@ struct D3qnOptions {
 struct TransferOptions {
   std::string source_checkpoint;  ///< empty: train from scratch
   int freeze_trunk_updates = 0;   ///< keep the convolutional trunk fixed for the first M updates
+  /// For the first M updates train only the critic's MLP, on the value loss: the trunk, the
+  /// relational blocks, the actor and its log-std stay as copied. The source's critic predicts
+  /// the source world's returns; fitted to the new world first, it gives the first policy
+  /// updates advantages of that world. The steps of these updates count towards the run's
+  /// budget. PPO only (D3QN has no critic of its own).
+  int critic_warmup_updates = 0;
   /// Each copied tensor becomes source_weight * source + (1 - source_weight) * the target's own
   /// fresh initialisation ("shrink and perturb", Ash & Adams 2020: a network warm-started from
   /// other data learns less well than a fresh one, and pulling its weights part of the way back
