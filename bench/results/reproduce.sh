@@ -38,7 +38,9 @@
 # training seed 2, ~5 h) and transfer-static-stack (after transfer-moving-stack: its seed-1
 # fine-tuning from a three-frame source trained on the static simple.json instead, against its
 # run from scratch, and beside it that fine-tuning on training seed 2 against its seed-2 run
-# from scratch, ~3 h) are run only when named.
+# from scratch, ~3 h) and transfer-entropy and transfer-critic-warmup (after
+# transfer-static-stack: its two fine-tunings with a four times larger entropy bonus, or with
+# the critic trained alone for the first 50 updates, ~3 h each) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -127,9 +129,18 @@ table2_lane() {  # table2_lane PREFIX "TRAIN_FLAGS" "EVAL_FLAGS" ALGO-SEED...: T
 
 train() {  # train NAME ARGS...: resumes NAME if it was stopped
   local name=$1; shift
-  local resume=()
-  [[ -f "$out/$name/run.json" ]] && resume=(--resume)
-  "$asl" "$@" --out "$out/$name" "${resume[@]}" --json > "$out/$name.json"
+  local args=() resume=()
+  if [[ -f "$out/$name/run.json" ]]; then
+    resume=(--resume)
+    # a resumed run keeps the options it was started with: asl refuses a --config then
+    while [[ $# -gt 0 ]]; do
+      if [[ $1 == --config ]]; then shift 2; continue; fi
+      args+=("$1"); shift
+    done
+  else
+    args=("$@")
+  fi
+  "$asl" "${args[@]}" --out "$out/$name" "${resume[@]}" --json > "$out/$name.json"
 }
 
 for stage in "${stages[@]}"; do
@@ -373,6 +384,37 @@ for stage in "${stages[@]}"; do
           "$out/static-stack-ft-4m=fine-tuned from simple.json, 3 frames" "$out/moving-stack-scratch-4m=from scratch, 3 frames"
         "$figures" curves --out "$out/transfer_static_stack_seed2_$y.png" --title "complex.json, 87-degree camera, three frames, training seed 2: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/static-stack-ft-seed2-4m=fine-tuned from simple.json, 3 frames, seed 2" "$out/moving-stack-scratch-seed2-4m=from scratch, 3 frames, seed 2"
+      done ;;
+    transfer-entropy)
+      # after transfer-static-stack: its two fine-tunings with a four times larger entropy
+      # bonus (ppo.entropy_coef 0.02 instead of 0.005): their policies' entropy fell to 0.45
+      # while they collided with the moving columns; side by side
+      entropy=(--config "$root/bench/results/configs/finetune_entropy_0.02.json")
+      train static-stack-ft-ent02-seed2-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" "${entropy[@]}" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2 &
+      lane_b=$!
+      train static-stack-ft-ent02-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" "${entropy[@]}" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
+      wait $lane_b
+      evaluate_kept_twice "$worlds/complex.json" static-stack-ft-ent02-4m static-stack-ft-ent02-seed2-4m
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_entropy_$y.png" --title "complex.json, three frames: fine-tuned with entropy bonus 0.02 or 0.005, and from scratch" --y $y --window 200 \
+          "$out/static-stack-ft-ent02-4m=fine-tuned, entropy 0.02" "$out/static-stack-ft-4m=fine-tuned, entropy 0.005" "$out/moving-stack-scratch-4m=from scratch"
+        "$figures" curves --out "$out/transfer_entropy_seed2_$y.png" --title "complex.json, three frames, training seed 2: fine-tuned with entropy bonus 0.02 or 0.005, and from scratch" --y $y --window 200 \
+          "$out/static-stack-ft-ent02-seed2-4m=fine-tuned, entropy 0.02" "$out/static-stack-ft-seed2-4m=fine-tuned, entropy 0.005" "$out/moving-stack-scratch-seed2-4m=from scratch"
+      done ;;
+    transfer-critic-warmup)
+      # after transfer-static-stack: its two fine-tunings with the critic trained alone for the
+      # first 50 updates (--critic-warmup 50): the policy collects as copied while the copied
+      # critic, fitted to simple.json's returns, learns complex.json's; side by side
+      train static-stack-ft-cw50-seed2-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --critic-warmup 50 --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2 &
+      lane_b=$!
+      train static-stack-ft-cw50-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --critic-warmup 50 --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
+      wait $lane_b
+      evaluate_kept_twice "$worlds/complex.json" static-stack-ft-cw50-4m static-stack-ft-cw50-seed2-4m
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_critic_warmup_$y.png" --title "complex.json, three frames: fine-tuned with and without a critic warm-up, and from scratch" --y $y --window 200 \
+          "$out/static-stack-ft-cw50-4m=fine-tuned, critic warm-up 50" "$out/static-stack-ft-4m=fine-tuned" "$out/moving-stack-scratch-4m=from scratch"
+        "$figures" curves --out "$out/transfer_critic_warmup_seed2_$y.png" --title "complex.json, three frames, training seed 2: fine-tuned with and without a critic warm-up, and from scratch" --y $y --window 200 \
+          "$out/static-stack-ft-cw50-seed2-4m=fine-tuned, critic warm-up 50" "$out/static-stack-ft-seed2-4m=fine-tuned" "$out/moving-stack-scratch-seed2-4m=from scratch"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
