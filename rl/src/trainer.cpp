@@ -358,14 +358,19 @@ RunSummary Trainer::Impl::Run() {
 
     // learn, with both cores while the actors idle
     const double schedule_progress = double(start.env_steps) / double(options.total_steps);
+    const bool transferring = !options.transfer.source_checkpoint.empty();
+    const int64_t critic_warmup = transferring ? options.transfer.critic_warmup_updates : 0;
     internal::UpdateSchedule schedule;
+    schedule.critic_only = start.updates < critic_warmup;
+    // the learning-rate warm-up starts again when the policy starts learning after a critic
+    // warm-up: its Adam state is as fresh then as the critic's was at the start
+    const int64_t warmup_update =
+        schedule.critic_only ? start.updates : start.updates - critic_warmup;
     schedule.clip_epsilon =
         LinearSchedule(options.ppo.clip_epsilon, options.ppo.clip_epsilon_final, schedule_progress);
     schedule.learning_rate = LinearSchedule(options.ppo.learning_rate,
                                             options.ppo.learning_rate_final, schedule_progress) *
-                             WarmupFactor(start.updates, options.ppo.learning_rate_warmup_updates);
-    const bool transferring = !options.transfer.source_checkpoint.empty();
-    schedule.critic_only = transferring && start.updates < options.transfer.critic_warmup_updates;
+                             WarmupFactor(warmup_update, options.ppo.learning_rate_warmup_updates);
     // the critic-only updates leave the trunk untouched too, and updates.csv says so
     schedule.freeze_trunk = schedule.critic_only ||
                             (transferring && start.updates < options.transfer.freeze_trunk_updates);

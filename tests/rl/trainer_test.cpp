@@ -376,11 +376,13 @@ TEST(TrainerTest, CriticWarmupTrainsOnlyTheCriticThenEverything) {
   target.run_dir = target_dir.string();
   target.transfer.source_checkpoint = source_file.string();
   target.transfer.critic_warmup_updates = 2;
+  target.ppo.learning_rate_warmup_updates = 2;
   std::vector<bool> frozen;
-  std::vector<double> kl;
+  std::vector<double> kl, learning_rate;
   const auto record = [&](const UpdateStats& u) {
     frozen.push_back(u.trunk_frozen);
     kl.push_back(u.approx_kl);
+    learning_rate.push_back(u.learning_rate);
   };
   Trainer(target, Factory(), {.on_episode = {}, .on_update = record, .on_gradient_step = {}}).Run();
   const auto before = tensors_of(source_file);
@@ -410,6 +412,12 @@ TEST(TrainerTest, CriticWarmupTrainsOnlyTheCriticThenEverything) {
   EXPECT_NE(after.at("net.log_std"), warmed.at("net.log_std"));
   EXPECT_EQ(frozen, (std::vector<bool>{true, true, false}));
   EXPECT_GT(kl.back(), 0.0);
+  // the learning-rate warm-up (2 updates) ran for the critic, and starts again for the policy,
+  // whose Adam state is fresh at update 3 (the schedule's rate is constant: 1e-3)
+  ASSERT_EQ(learning_rate.size(), 3u);
+  EXPECT_NEAR(learning_rate[0], 0.5e-3, 1e-12);
+  EXPECT_NEAR(learning_rate[1], 1e-3, 1e-12);
+  EXPECT_NEAR(learning_rate[2], 0.5e-3, 1e-12);
 }
 
 TEST(TrainerTest, SourceWeightBlendsTheCopiedNetworkWithTheRunsOwnInitialisation) {

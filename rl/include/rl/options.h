@@ -99,7 +99,8 @@ struct PpoOptions {
   /// updates of a run (0: off, the paper's Algorithm 1). For fine-tuning: Adam starts from a
   /// reset state, and its first steps move every weight by the full step size whatever its
   /// gradient, which rewrites a trained network (approx. KL 2.6 and 10.9 in the first updates
-  /// of a simple.json policy fine-tuned in complex.json, against 0.004 from scratch).
+  /// of a simple.json policy fine-tuned in complex.json, against 0.004 from scratch). After a
+  /// critic warm-up (TransferOptions::critic_warmup_updates) the rise starts again.
   int learning_rate_warmup_updates = 0;
   double adam_beta1 = 0.9;
   double adam_beta2 = 0.999;
