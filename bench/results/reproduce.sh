@@ -114,6 +114,16 @@ transfer_pair() {  # transfer_pair FT_RUN SCRATCH_RUN FLAG...: stack-source fine
   evaluate_kept_twice "$worlds/complex.json" "$ft_run" "$scratch_run"
 }
 
+static_stack_variant() {  # static_stack_variant NAME FLAG...: transfer-static-stack's two fine-tunings with FLAGs added (runs NAME-4m, seed 1, and NAME-seed2-4m beside it), then evaluate_kept_twice on complex.json
+  local name=$1 lane
+  shift
+  train "$name-seed2-4m" finetune --from "$out/static-stack-source/checkpoint.ckpt" "$@" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2 &
+  lane=$!
+  train "$name-4m" finetune --from "$out/static-stack-source/checkpoint.ckpt" "$@" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
+  wait $lane
+  evaluate_kept_twice "$worlds/complex.json" "$name-4m" "$name-seed2-4m"
+}
+
 table2_lane() {  # table2_lane PREFIX "TRAIN_FLAGS" "EVAL_FLAGS" ALGO-SEED...: Table 2 runs, one after the other
   local prefix=$1 flags=$2 eval_flags=$3 job algo seed run
   shift 3
@@ -389,12 +399,7 @@ for stage in "${stages[@]}"; do
       # after transfer-static-stack: its two fine-tunings with a four times larger entropy
       # bonus (ppo.entropy_coef 0.02 instead of 0.005): their policies' entropy fell to 0.45
       # while they collided with the moving columns; side by side
-      entropy=(--config "$root/bench/results/configs/finetune_entropy_0.02.json")
-      train static-stack-ft-ent02-seed2-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" "${entropy[@]}" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2 &
-      lane_b=$!
-      train static-stack-ft-ent02-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" "${entropy[@]}" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
-      wait $lane_b
-      evaluate_kept_twice "$worlds/complex.json" static-stack-ft-ent02-4m static-stack-ft-ent02-seed2-4m
+      static_stack_variant static-stack-ft-ent02 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
       for y in return collision; do
         "$figures" curves --out "$out/transfer_entropy_$y.png" --title "complex.json, three frames: fine-tuned with entropy bonus 0.02 or 0.005, and from scratch" --y $y --window 200 \
           "$out/static-stack-ft-ent02-4m=fine-tuned, entropy 0.02" "$out/static-stack-ft-4m=fine-tuned, entropy 0.005" "$out/moving-stack-scratch-4m=from scratch"
@@ -405,11 +410,7 @@ for stage in "${stages[@]}"; do
       # after transfer-static-stack: its two fine-tunings with the critic trained alone for the
       # first 50 updates (--critic-warmup 50): the policy collects as copied while the copied
       # critic, fitted to simple.json's returns, learns complex.json's; side by side
-      train static-stack-ft-cw50-seed2-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --critic-warmup 50 --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2 &
-      lane_b=$!
-      train static-stack-ft-cw50-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --critic-warmup 50 --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
-      wait $lane_b
-      evaluate_kept_twice "$worlds/complex.json" static-stack-ft-cw50-4m static-stack-ft-cw50-seed2-4m
+      static_stack_variant static-stack-ft-cw50 --critic-warmup 50
       for y in return collision; do
         "$figures" curves --out "$out/transfer_critic_warmup_$y.png" --title "complex.json, three frames: fine-tuned with and without a critic warm-up, and from scratch" --y $y --window 200 \
           "$out/static-stack-ft-cw50-4m=fine-tuned, critic warm-up 50" "$out/static-stack-ft-4m=fine-tuned" "$out/moving-stack-scratch-4m=from scratch"
