@@ -58,6 +58,23 @@ TrainerOptions SmallRun(int updates) {
   return o;
 }
 
+// Trains a one-update source run in TempDir(name) and returns its checkpoint, for fine-tuning.
+std::filesystem::path TrainSource(const std::string& name) {
+  TrainerOptions source = SmallRun(1);
+  source.run_dir = TempDir(name).string();
+  Trainer(source, Factory()).Run();
+  return std::filesystem::path(source.run_dir) / Trainer::kCheckpointFile;
+}
+
+// The network's tensors in a checkpoint by name ("net.*"; not the optimiser's).
+std::map<std::string, std::vector<float>> NetworkTensors(const std::filesystem::path& file) {
+  std::map<std::string, std::vector<float>> values;
+  for (const NamedTensor& t : LoadCheckpoint(file).tensors) {
+    if (t.name.rfind("net.", 0) == 0) values[t.name] = t.values;
+  }
+  return values;
+}
+
 std::vector<std::string> Lines(const std::filesystem::path& path) {
   std::istringstream in(ReadFile(path));
   std::vector<std::string> lines;
@@ -311,11 +328,7 @@ TEST(TrainerTest, StartAndStopOnAThreadWritesACheckpoint) {
 }
 
 TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
-  const auto source_dir = TempDir("transfer_source");
-  TrainerOptions source = SmallRun(1);
-  source.run_dir = source_dir.string();
-  Trainer(source, Factory()).Run();
-  const auto source_file = source_dir / Trainer::kCheckpointFile;
+  const auto source_file = TrainSource("transfer_source");
 
   const auto target_dir = TempDir("transfer_target");
   TrainerOptions target = SmallRun(2);
@@ -345,29 +358,15 @@ TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
   EXPECT_EQ(resumed.transfer_report().skipped, 0);
   EXPECT_EQ(resumed.transfer_report().copied_names, trainer.transfer_report().copied_names);
 
-  std::map<std::string, std::vector<float>> before, after;
-  for (const NamedTensor& t : LoadCheckpoint(source_file).tensors) before[t.name] = t.values;
-  for (const NamedTensor& t : LoadCheckpoint(target_dir / Trainer::kCheckpointFile).tensors) {
-    after[t.name] = t.values;
-  }
+  const auto before = NetworkTensors(source_file);
+  const auto after = NetworkTensors(target_dir / Trainer::kCheckpointFile);
   EXPECT_EQ(after.at("net.conv1.weight"), before.at("net.conv1.weight"));
   EXPECT_EQ(after.at("net.conv3_pointwise.bias"), before.at("net.conv3_pointwise.bias"));
   EXPECT_NE(after.at("net.actor.0.weight"), before.at("net.actor.0.weight"));
 }
 
 TEST(TrainerTest, CriticWarmupTrainsOnlyTheCriticThenEverything) {
-  const auto source_dir = TempDir("critic_warmup_source");
-  TrainerOptions source = SmallRun(1);
-  source.run_dir = source_dir.string();
-  Trainer(source, Factory()).Run();
-  const auto source_file = source_dir / Trainer::kCheckpointFile;
-  const auto tensors_of = [](const std::filesystem::path& file) {
-    std::map<std::string, std::vector<float>> values;
-    for (const NamedTensor& t : LoadCheckpoint(file).tensors) {
-      if (t.name.rfind("net.", 0) == 0) values[t.name] = t.values;  // not the optimiser's
-    }
-    return values;
-  };
+  const auto source_file = TrainSource("critic_warmup_source");
   const auto is_critic = [](const std::string& name) { return name.rfind("net.critic.", 0) == 0; };
 
   const auto target_dir = TempDir("critic_warmup_target");
@@ -385,8 +384,8 @@ TEST(TrainerTest, CriticWarmupTrainsOnlyTheCriticThenEverything) {
     learning_rate.push_back(u.learning_rate);
   };
   Trainer(target, Factory(), {.on_episode = {}, .on_update = record, .on_gradient_step = {}}).Run();
-  const auto before = tensors_of(source_file);
-  const auto warmed = tensors_of(target_dir / Trainer::kCheckpointFile);
+  const auto before = NetworkTensors(source_file);
+  const auto warmed = NetworkTensors(target_dir / Trainer::kCheckpointFile);
   int critic_changed = 0;
   for (const auto& [name, values] : before) {
     if (is_critic(name)) {
@@ -406,7 +405,7 @@ TEST(TrainerTest, CriticWarmupTrainsOnlyTheCriticThenEverything) {
   resume.resume = true;
   resume.total_steps = SmallRun(3).total_steps;
   Trainer(resume, Factory(), {.on_episode = {}, .on_update = record, .on_gradient_step = {}}).Run();
-  const auto after = tensors_of(target_dir / Trainer::kCheckpointFile);
+  const auto after = NetworkTensors(target_dir / Trainer::kCheckpointFile);
   EXPECT_NE(after.at("net.actor.0.weight"), warmed.at("net.actor.0.weight"));
   EXPECT_NE(after.at("net.conv1.weight"), warmed.at("net.conv1.weight"));
   EXPECT_NE(after.at("net.log_std"), warmed.at("net.log_std"));
@@ -424,16 +423,9 @@ TEST(TrainerTest, SourceWeightBlendsTheCopiedNetworkWithTheRunsOwnInitialisation
   // two fine-tunings of one source that differ only in transfer.source_weight, the trunk frozen
   // all along: each run's conv1 is w * source + (1 - w) * fresh, with the same fresh weights
   // (the run's seed), so both give back one and the same fresh tensor
-  const auto source_dir = TempDir("blend_source");
-  TrainerOptions source = SmallRun(1);
-  source.run_dir = source_dir.string();
-  Trainer(source, Factory()).Run();
-  const auto source_file = source_dir / Trainer::kCheckpointFile;
+  const auto source_file = TrainSource("blend_source");
   const auto conv1_of = [](const std::filesystem::path& file) {
-    for (const NamedTensor& t : LoadCheckpoint(file).tensors) {
-      if (t.name == "net.conv1.weight") return t.values;
-    }
-    return std::vector<float>{};
+    return NetworkTensors(file).at("net.conv1.weight");
   };
   const std::vector<float> s = conv1_of(source_file);
   const auto fine_tune = [&](double weight, const std::string& name) {
@@ -474,13 +466,8 @@ namespace {
 // the same seed (the same rollout, so the same g), the first update of a fine-tuning with a
 // 10-update warm-up moves the copied weights exactly a tenth as far as one without.
 TEST(TrainerTest, LearningRateWarmupScalesTheFirstUpdatesAndAResumeContinuesIt) {
-  const auto source_dir = TempDir("warmup_source");
-  TrainerOptions source = SmallRun(1);
-  source.run_dir = source_dir.string();
-  Trainer(source, Factory()).Run();
-  const auto source_file = source_dir / Trainer::kCheckpointFile;
-  std::map<std::string, std::vector<float>> copied;
-  for (const NamedTensor& t : LoadCheckpoint(source_file).tensors) copied[t.name] = t.values;
+  const auto source_file = TrainSource("warmup_source");
+  const auto copied = NetworkTensors(source_file);
 
   // mean |Δw| of the trunk and actor weights after one fine-tuning update
   auto first_update_change = [&](int warmup_updates, std::vector<double>& rates) {
