@@ -114,7 +114,7 @@ transfer_pair() {  # transfer_pair FT_RUN SCRATCH_RUN FLAG...: stack-source fine
   evaluate_kept_twice "$worlds/complex.json" "$ft_run" "$scratch_run"
 }
 
-static_stack_variant() {  # static_stack_variant NAME FLAG...: transfer-static-stack's two fine-tunings with FLAGs added (runs NAME-4m, seed 1, and NAME-seed2-4m beside it), then evaluate_kept_twice on complex.json
+static_stack_variant() {  # static_stack_variant NAME FLAG...: the two warm-up fine-tunings of static-stack-source, with FLAGs added (runs NAME-4m, seed 1, and NAME-seed2-4m beside it), then evaluate_kept_twice on complex.json
   local name=$1 lane
   shift
   train "$name-seed2-4m" finetune --from "$out/static-stack-source/checkpoint.ckpt" "$@" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2 &
@@ -382,13 +382,9 @@ for stage in "${stages[@]}"; do
       # its three frames that carry over; against transfer-moving-stack's run from scratch; and
       # beside it the fine-tuning on training seed 2, against transfer-moving-stack's seed-2 one
       train static-stack-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
-      train static-stack-ft-seed2-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2 &
-      lane_b=$!
-      train static-stack-ft-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
-      wait $lane_b
+      static_stack_variant static-stack-ft
       "$asl" eval --policy "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_static-stack-source.json"
       evaluate_twice "$out/static-stack-source/checkpoint.ckpt" "$worlds/complex.json" static-stack-source-complex  # zero-shot
-      evaluate_kept_twice "$worlds/complex.json" static-stack-ft-4m static-stack-ft-seed2-4m
       for y in return collision; do
         "$figures" curves --out "$out/transfer_static_stack_$y.png" --title "complex.json, 87-degree camera, three frames: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/static-stack-ft-4m=fine-tuned from simple.json, 3 frames" "$out/moving-stack-scratch-4m=from scratch, 3 frames"
