@@ -40,7 +40,8 @@
 # run from scratch, and beside it that fine-tuning on training seed 2 against its seed-2 run
 # from scratch, ~3 h) and transfer-entropy and transfer-critic-warmup (after
 # transfer-static-stack: its two fine-tunings with a four times larger entropy bonus, or with
-# the critic trained alone for the first 50 updates, ~3 h each) are run only when named.
+# the critic trained alone for the first 50 updates, ~3 h each) and transfer-entropy-1m (after
+# transfer-entropy: its two fine-tunings with a 1M-step budget, ~1 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -114,14 +115,14 @@ transfer_pair() {  # transfer_pair FT_RUN SCRATCH_RUN FLAG...: stack-source fine
   evaluate_kept_twice "$worlds/complex.json" "$ft_run" "$scratch_run"
 }
 
-static_stack_variant() {  # static_stack_variant NAME FLAG...: the two warm-up fine-tunings of static-stack-source, with FLAGs added (runs NAME-4m, seed 1, and NAME-seed2-4m beside it), then evaluate_kept_twice on complex.json
-  local name=$1 lane
-  shift
-  train "$name-seed2-4m" finetune --from "$out/static-stack-source/checkpoint.ckpt" "$@" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2 &
+static_stack_variant() {  # static_stack_variant NAME MILLION_STEPS FLAG...: the two warm-up fine-tunings of static-stack-source with that budget, with FLAGs added (runs NAME-<M>m, seed 1, and NAME-seed2-<M>m beside it), then evaluate_kept_twice on complex.json
+  local name=$1 budget=$2 lane
+  shift 2
+  train "$name-seed2-${budget}m" finetune --from "$out/static-stack-source/checkpoint.ckpt" "$@" --lr-warmup 100 --steps "${budget}000000" "${pair_flags[@]}" --seed 2 &
   lane=$!
-  train "$name-4m" finetune --from "$out/static-stack-source/checkpoint.ckpt" "$@" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
+  train "$name-${budget}m" finetune --from "$out/static-stack-source/checkpoint.ckpt" "$@" --lr-warmup 100 --steps "${budget}000000" "${stack_pair[@]}"
   wait $lane
-  evaluate_kept_twice "$worlds/complex.json" "$name-4m" "$name-seed2-4m"
+  evaluate_kept_twice "$worlds/complex.json" "$name-${budget}m" "$name-seed2-${budget}m"
 }
 
 table2_lane() {  # table2_lane PREFIX "TRAIN_FLAGS" "EVAL_FLAGS" ALGO-SEED...: Table 2 runs, one after the other
@@ -382,7 +383,7 @@ for stage in "${stages[@]}"; do
       # its three frames that carry over; against transfer-moving-stack's run from scratch; and
       # beside it the fine-tuning on training seed 2, against transfer-moving-stack's seed-2 one
       train static-stack-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
-      static_stack_variant static-stack-ft
+      static_stack_variant static-stack-ft 4
       "$asl" eval --policy "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_static-stack-source.json"
       evaluate_twice "$out/static-stack-source/checkpoint.ckpt" "$worlds/complex.json" static-stack-source-complex  # zero-shot
       for y in return collision; do
@@ -395,7 +396,7 @@ for stage in "${stages[@]}"; do
       # after transfer-static-stack: its two fine-tunings with a four times larger entropy
       # bonus (ppo.entropy_coef 0.02 instead of 0.005): their policies' entropy fell to 0.45
       # while they collided with the moving columns; side by side
-      static_stack_variant static-stack-ft-ent02 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
+      static_stack_variant static-stack-ft-ent02 4 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
       for y in return collision; do
         "$figures" curves --out "$out/transfer_entropy_$y.png" --title "complex.json, three frames: fine-tuned with entropy bonus 0.02 or 0.005, and from scratch" --y $y --window 200 \
           "$out/static-stack-ft-ent02-4m=fine-tuned, entropy 0.02" "$out/static-stack-ft-4m=fine-tuned, entropy 0.005" "$out/moving-stack-scratch-4m=from scratch"
@@ -406,12 +407,23 @@ for stage in "${stages[@]}"; do
       # after transfer-static-stack: its two fine-tunings with the critic trained alone for the
       # first 50 updates (--critic-warmup 50): the policy collects as copied while the copied
       # critic, fitted to simple.json's returns, learns complex.json's; side by side
-      static_stack_variant static-stack-ft-cw50 --critic-warmup 50
+      static_stack_variant static-stack-ft-cw50 4 --critic-warmup 50
       for y in return collision; do
         "$figures" curves --out "$out/transfer_critic_warmup_$y.png" --title "complex.json, three frames: fine-tuned with and without a critic warm-up, and from scratch" --y $y --window 200 \
           "$out/static-stack-ft-cw50-4m=fine-tuned, critic warm-up 50" "$out/static-stack-ft-4m=fine-tuned" "$out/moving-stack-scratch-4m=from scratch"
         "$figures" curves --out "$out/transfer_critic_warmup_seed2_$y.png" --title "complex.json, three frames, training seed 2: fine-tuned with and without a critic warm-up, and from scratch" --y $y --window 200 \
           "$out/static-stack-ft-cw50-seed2-4m=fine-tuned, critic warm-up 50" "$out/static-stack-ft-seed2-4m=fine-tuned" "$out/moving-stack-scratch-seed2-4m=from scratch"
+      done ;;
+    transfer-entropy-1m)
+      # after transfer-entropy: its two fine-tunings with a 1M-step budget, so that the
+      # learning rate and the clip range have decayed to their final values by 1M steps, half
+      # of the earlier run from scratch's first step at the level; side by side
+      static_stack_variant static-stack-ft-ent02 1 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_entropy_1m_$y.png" --title "complex.json, three frames: fine-tuned with entropy bonus 0.02 on a 1M or a 4M budget, and from scratch" --y $y --window 200 \
+          "$out/static-stack-ft-ent02-1m=fine-tuned, 1M budget" "$out/static-stack-ft-ent02-4m=fine-tuned, 4M budget" "$out/moving-stack-scratch-4m=from scratch"
+        "$figures" curves --out "$out/transfer_entropy_1m_seed2_$y.png" --title "complex.json, three frames, training seed 2: fine-tuned with entropy bonus 0.02 on a 1M or a 4M budget, and from scratch" --y $y --window 200 \
+          "$out/static-stack-ft-ent02-seed2-1m=fine-tuned, 1M budget" "$out/static-stack-ft-ent02-seed2-4m=fine-tuned, 4M budget" "$out/moving-stack-scratch-seed2-4m=from scratch"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
