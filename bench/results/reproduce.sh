@@ -41,7 +41,9 @@
 # from scratch, ~3 h) and transfer-entropy and transfer-critic-warmup (after
 # transfer-static-stack: its two fine-tunings with a four times larger entropy bonus, or with
 # the critic trained alone for the first 50 updates, ~3 h each) and transfer-entropy-1m (after
-# transfer-entropy: its two fine-tunings with a 1M-step budget, ~1 h) are run only when named.
+# transfer-entropy: its two fine-tunings with a 1M-step budget, ~1 h) and transfer-reuse (after
+# transfer-static-stack: its two fine-tunings learning from each sample twice, ~4 h) are run
+# only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -424,6 +426,17 @@ for stage in "${stages[@]}"; do
           "$out/static-stack-ft-ent02-1m=fine-tuned, 1M budget" "$out/static-stack-ft-ent02-4m=fine-tuned, 4M budget" "$out/moving-stack-scratch-4m=from scratch"
         "$figures" curves --out "$out/transfer_entropy_1m_seed2_$y.png" --title "complex.json, three frames, training seed 2: fine-tuned with entropy bonus 0.02 on a 1M or a 4M budget, and from scratch" --y $y --window 200 \
           "$out/static-stack-ft-ent02-seed2-1m=fine-tuned, 1M budget" "$out/static-stack-ft-ent02-seed2-4m=fine-tuned, 4M budget" "$out/moving-stack-scratch-seed2-4m=from scratch"
+      done ;;
+    transfer-reuse)
+      # after transfer-static-stack: its two fine-tunings learning from each sample twice (8
+      # minibatches per update, as table2-reuse, where it halved RPPO's collisions at the Table
+      # 2 budget); side by side
+      static_stack_variant static-stack-ft-ms8 4 --config "$root/bench/results/configs/ppo_minibatches8.json"
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_reuse_$y.png" --title "complex.json, three frames: fine-tuned with 8 or 4 minibatches per update, and from scratch" --y $y --window 200 \
+          "$out/static-stack-ft-ms8-4m=fine-tuned, 8 minibatches" "$out/static-stack-ft-4m=fine-tuned, 4 minibatches" "$out/moving-stack-scratch-4m=from scratch"
+        "$figures" curves --out "$out/transfer_reuse_seed2_$y.png" --title "complex.json, three frames, training seed 2: fine-tuned with 8 or 4 minibatches per update, and from scratch" --y $y --window 200 \
+          "$out/static-stack-ft-ms8-seed2-4m=fine-tuned, 8 minibatches" "$out/static-stack-ft-seed2-4m=fine-tuned, 4 minibatches" "$out/moving-stack-scratch-seed2-4m=from scratch"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
