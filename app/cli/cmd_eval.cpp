@@ -67,10 +67,16 @@ int RunEval(Arguments& arguments) {
                            : std::accumulate(noncollision.begin(), noncollision.end(), 0.0) /
                                  static_cast<double>(noncollision.size());
   const double mean_return = evaluated.mean_return;
-  double mean_speed = 0.0, mean_visited_area = 0.0;
+  // means over all episodes; turning and simple rotations tell a policy that circles (it
+  // avoids collisions and earns less) from one that drives on
+  double mean_speed = 0.0, mean_abs_omega = 0.0, mean_simple_rotations = 0.0,
+         mean_visited_area = 0.0;
   for (const rl::EvaluatedEpisode& r : results) {
-    mean_speed += r.mean_v_mps / static_cast<double>(results.size());
-    mean_visited_area += r.visited_area_m2 / static_cast<double>(results.size());
+    const double share = 1.0 / static_cast<double>(results.size());
+    mean_speed += r.mean_v_mps * share;
+    mean_abs_omega += r.mean_abs_omega_radps * share;
+    mean_simple_rotations += r.simple_rotations * share;
+    mean_visited_area += r.visited_area_m2 * share;
   }
   // the paper reports five random non-collision episodes: pick them with the seed
   std::vector<double> five = noncollision;
@@ -147,15 +153,18 @@ int RunEval(Arguments& arguments) {
                {"noncollision_returns", noncollision},
                {"five_noncollision_returns", five},
                {"mean_speed_mps", mean_speed},
+               {"mean_abs_omega_radps", mean_abs_omega},
+               {"mean_simple_rotations", mean_simple_rotations},
                {"mean_visited_area_m2", mean_visited_area},
                {"collisions_by_what", collisions_by_what}});
   } else {
     std::printf(
         "%lld episodes in %s (%s actions): collision rate %.0f%%, mean return %.2f, "
-        "mean non-collision return %.2f, mean speed %.2f m/s, ground covered %.1f m2 per "
-        "episode\n",
+        "mean non-collision return %.2f, mean speed %.2f m/s, turning %.2f rad/s, %.2f simple "
+        "rotations and %.1f m2 of ground covered per episode\n",
         episodes, world_path.c_str(), stochastic ? "sampled" : "mean", 100.0 * collision_rate,
-        mean_return, mean_noncollision, mean_speed, mean_visited_area);
+        mean_return, mean_noncollision, mean_speed, mean_abs_omega, mean_simple_rotations,
+        mean_visited_area);
     if (!hits.empty()) {
       std::string line = "collisions with:";
       for (size_t i = 0; i < hits.size(); ++i) {

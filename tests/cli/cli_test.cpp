@@ -149,6 +149,15 @@ TEST(CliTest, EvalReportsWhatEachCollisionHit) {
     area_sum += area;
   }
   EXPECT_NEAR(out.at("mean_visited_area_m2").get<double>(), area_sum / 12.0, 1e-9);
+  // turning and simple rotations, the signs of a circling policy: their means too
+  double omega_sum = 0.0, rotations_sum = 0.0;
+  for (const nlohmann::json& episode : out.at("episodes")) {
+    omega_sum += episode.at("mean_abs_omega_radps").get<double>();
+    rotations_sum += episode.at("simple_rotations").get<int>();
+  }
+  EXPECT_NEAR(out.at("mean_abs_omega_radps").get<double>(), omega_sum / 12.0, 1e-9);
+  EXPECT_NEAR(out.at("mean_simple_rotations").get<double>(), rotations_sum / 12.0, 1e-9);
+  EXPECT_GT(omega_sum, 0.0);
   // the CSV has the same collisions, one row per episode with the same eleven columns
   std::istringstream csv(asl::ReadFile(dir.path() / "episodes.csv"));
   std::string line;
