@@ -127,6 +127,21 @@ static_stack_variant() {  # static_stack_variant NAME MILLION_STEPS FLAG...: the
   evaluate_kept_twice "$worlds/complex.json" "$name-${budget}m" "$name-seed2-${budget}m"
 }
 
+variant_figures() {  # variant_figures FIGURE WHAT RUN=LABEL...: FIGURE_{return,collision}.png of the seed-1 RUNs on complex.json, and FIGURE_seed2_* of their seed-2 twins (NAME-<M>m: NAME-seed2-<M>m)
+  local figure=$1 what=$2 arg run y
+  shift 2
+  local seed1=() seed2=()
+  for arg in "$@"; do
+    run=${arg%%=*}
+    seed1+=("$out/$arg")
+    seed2+=("$out/${run%-*}-seed2-${run##*-}=${arg#*=}")
+  done
+  for y in return collision; do
+    "$figures" curves --out "$out/${figure}_$y.png" --title "complex.json, three frames: $what" --y $y --window 200 "${seed1[@]}"
+    "$figures" curves --out "$out/${figure}_seed2_$y.png" --title "complex.json, three frames, training seed 2: $what" --y $y --window 200 "${seed2[@]}"
+  done
+}
+
 table2_lane() {  # table2_lane PREFIX "TRAIN_FLAGS" "EVAL_FLAGS" ALGO-SEED...: Table 2 runs, one after the other
   local prefix=$1 flags=$2 eval_flags=$3 job algo seed run
   shift 3
@@ -399,45 +414,29 @@ for stage in "${stages[@]}"; do
       # bonus (ppo.entropy_coef 0.02 instead of 0.005): their policies' entropy fell to 0.45
       # while they collided with the moving columns; side by side
       static_stack_variant static-stack-ft-ent02 4 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
-      for y in return collision; do
-        "$figures" curves --out "$out/transfer_entropy_$y.png" --title "complex.json, three frames: fine-tuned with entropy bonus 0.02 or 0.005, and from scratch" --y $y --window 200 \
-          "$out/static-stack-ft-ent02-4m=fine-tuned, entropy 0.02" "$out/static-stack-ft-4m=fine-tuned, entropy 0.005" "$out/moving-stack-scratch-4m=from scratch"
-        "$figures" curves --out "$out/transfer_entropy_seed2_$y.png" --title "complex.json, three frames, training seed 2: fine-tuned with entropy bonus 0.02 or 0.005, and from scratch" --y $y --window 200 \
-          "$out/static-stack-ft-ent02-seed2-4m=fine-tuned, entropy 0.02" "$out/static-stack-ft-seed2-4m=fine-tuned, entropy 0.005" "$out/moving-stack-scratch-seed2-4m=from scratch"
-      done ;;
+      variant_figures transfer_entropy "fine-tuned with entropy bonus 0.02 or 0.005, and from scratch" \
+        "static-stack-ft-ent02-4m=fine-tuned, entropy 0.02" "static-stack-ft-4m=fine-tuned, entropy 0.005" "moving-stack-scratch-4m=from scratch" ;;
     transfer-critic-warmup)
       # after transfer-static-stack: its two fine-tunings with the critic trained alone for the
       # first 50 updates (--critic-warmup 50): the policy collects as copied while the copied
       # critic, fitted to simple.json's returns, learns complex.json's; side by side
       static_stack_variant static-stack-ft-cw50 4 --critic-warmup 50
-      for y in return collision; do
-        "$figures" curves --out "$out/transfer_critic_warmup_$y.png" --title "complex.json, three frames: fine-tuned with and without a critic warm-up, and from scratch" --y $y --window 200 \
-          "$out/static-stack-ft-cw50-4m=fine-tuned, critic warm-up 50" "$out/static-stack-ft-4m=fine-tuned" "$out/moving-stack-scratch-4m=from scratch"
-        "$figures" curves --out "$out/transfer_critic_warmup_seed2_$y.png" --title "complex.json, three frames, training seed 2: fine-tuned with and without a critic warm-up, and from scratch" --y $y --window 200 \
-          "$out/static-stack-ft-cw50-seed2-4m=fine-tuned, critic warm-up 50" "$out/static-stack-ft-seed2-4m=fine-tuned" "$out/moving-stack-scratch-seed2-4m=from scratch"
-      done ;;
+      variant_figures transfer_critic_warmup "fine-tuned with and without a critic warm-up, and from scratch" \
+        "static-stack-ft-cw50-4m=fine-tuned, critic warm-up 50" "static-stack-ft-4m=fine-tuned" "moving-stack-scratch-4m=from scratch" ;;
     transfer-entropy-1m)
       # after transfer-entropy: its two fine-tunings with a 1M-step budget, so that the
       # learning rate and the clip range have decayed to their final values by 1M steps, half
       # of the earlier run from scratch's first step at the level; side by side
       static_stack_variant static-stack-ft-ent02 1 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
-      for y in return collision; do
-        "$figures" curves --out "$out/transfer_entropy_1m_$y.png" --title "complex.json, three frames: fine-tuned with entropy bonus 0.02 on a 1M or a 4M budget, and from scratch" --y $y --window 200 \
-          "$out/static-stack-ft-ent02-1m=fine-tuned, 1M budget" "$out/static-stack-ft-ent02-4m=fine-tuned, 4M budget" "$out/moving-stack-scratch-4m=from scratch"
-        "$figures" curves --out "$out/transfer_entropy_1m_seed2_$y.png" --title "complex.json, three frames, training seed 2: fine-tuned with entropy bonus 0.02 on a 1M or a 4M budget, and from scratch" --y $y --window 200 \
-          "$out/static-stack-ft-ent02-seed2-1m=fine-tuned, 1M budget" "$out/static-stack-ft-ent02-seed2-4m=fine-tuned, 4M budget" "$out/moving-stack-scratch-seed2-4m=from scratch"
-      done ;;
+      variant_figures transfer_entropy_1m "fine-tuned with entropy bonus 0.02 on a 1M or a 4M budget, and from scratch" \
+        "static-stack-ft-ent02-1m=fine-tuned, 1M budget" "static-stack-ft-ent02-4m=fine-tuned, 4M budget" "moving-stack-scratch-4m=from scratch" ;;
     transfer-reuse)
       # after transfer-static-stack: its two fine-tunings learning from each sample twice (8
       # minibatches per update, as table2-reuse, where it halved RPPO's collisions at the Table
       # 2 budget); side by side
       static_stack_variant static-stack-ft-ms8 4 --config "$root/bench/results/configs/ppo_minibatches8.json"
-      for y in return collision; do
-        "$figures" curves --out "$out/transfer_reuse_$y.png" --title "complex.json, three frames: fine-tuned with 8 or 4 minibatches per update, and from scratch" --y $y --window 200 \
-          "$out/static-stack-ft-ms8-4m=fine-tuned, 8 minibatches" "$out/static-stack-ft-4m=fine-tuned, 4 minibatches" "$out/moving-stack-scratch-4m=from scratch"
-        "$figures" curves --out "$out/transfer_reuse_seed2_$y.png" --title "complex.json, three frames, training seed 2: fine-tuned with 8 or 4 minibatches per update, and from scratch" --y $y --window 200 \
-          "$out/static-stack-ft-ms8-seed2-4m=fine-tuned, 8 minibatches" "$out/static-stack-ft-seed2-4m=fine-tuned, 4 minibatches" "$out/moving-stack-scratch-seed2-4m=from scratch"
-      done ;;
+      variant_figures transfer_reuse "fine-tuned with 8 or 4 minibatches per update, and from scratch" \
+        "static-stack-ft-ms8-4m=fine-tuned, 8 minibatches" "static-stack-ft-4m=fine-tuned, 4 minibatches" "moving-stack-scratch-4m=from scratch" ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
       # its RPPO from scratch; every 245th update's checkpoint kept and evaluated on the 100
