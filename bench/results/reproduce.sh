@@ -42,7 +42,7 @@
 # transfer-static-stack: its two fine-tunings with a four times larger entropy bonus, or with
 # the critic trained alone for the first 50 updates, ~3 h each) and transfer-entropy-1m (after
 # transfer-entropy: its two fine-tunings with a 1M-step budget, ~1 h) and transfer-reuse (after
-# transfer-static-stack: its two fine-tunings learning from each sample twice, ~4 h) are run
+# transfer-static-stack: its two fine-tunings learning from each sample twice, ~3 h) are run
 # only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
@@ -425,8 +425,8 @@ for stage in "${stages[@]}"; do
         "static-stack-ft-cw50-4m=fine-tuned, critic warm-up 50" "static-stack-ft-4m=fine-tuned" "moving-stack-scratch-4m=from scratch" ;;
     transfer-entropy-1m)
       # after transfer-entropy: its two fine-tunings with a 1M-step budget, so that the
-      # learning rate and the clip range have decayed to their final values by 1M steps, half
-      # of the earlier run from scratch's first step at the level; side by side
+      # learning rate and the clip range have decayed to their final values by 1M steps (half
+      # of 2.01M, where the seed-2 run from scratch is first at the level); side by side
       static_stack_variant static-stack-ft-ent02 1 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
       variant_figures transfer_entropy_1m "fine-tuned with entropy bonus 0.02 on a 1M or a 4M budget, and from scratch" \
         "static-stack-ft-ent02-1m=fine-tuned, 1M budget" "static-stack-ft-ent02-4m=fine-tuned, 4M budget" "moving-stack-scratch-4m=from scratch" ;;
