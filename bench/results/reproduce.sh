@@ -392,6 +392,8 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/transfer_moving_stack_$y.png" --title "complex.json, 87-degree camera, three frames: fine-tuned from a source that has seen columns move vs from scratch" --y $y --window 200 \
           "$out/moving-stack-ft-4m=fine-tuned from simple_moving.json, 3 frames" "$out/moving-stack-scratch-4m=from scratch, 3 frames"
+        "$figures" curves --out "$out/transfer_moving_stack_seed2_$y.png" --title "complex.json, 87-degree camera, three frames, training seed 2: fine-tuned from a source that has seen columns move vs from scratch" --y $y --window 200 \
+          "$out/moving-stack-ft-seed2-4m=fine-tuned from simple_moving.json, 3 frames, seed 2" "$out/moving-stack-scratch-seed2-4m=from scratch, 3 frames, seed 2"
       done ;;
     transfer-static-stack)
       # after transfer-moving-stack: its seed-1 fine-tuning from a three-frame source trained on
