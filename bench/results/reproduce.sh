@@ -42,8 +42,9 @@
 # transfer-static-stack: its two fine-tunings with a four times larger entropy bonus, or with
 # the critic trained alone for the first 50 updates, ~3 h each) and transfer-entropy-1m (after
 # transfer-entropy: its two fine-tunings with a 1M-step budget, ~1 h) and transfer-reuse (after
-# transfer-static-stack: its two fine-tunings learning from each sample twice, ~3 h) are run
-# only when named.
+# transfer-static-stack: its two fine-tunings learning from each sample twice, ~3 h) and
+# transfer-curriculum (after transfer-static-stack: its source fine-tuned on simple_moving.json
+# for 1M steps first, then on complex.json as there, ~2 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -117,14 +118,18 @@ transfer_pair() {  # transfer_pair FT_RUN SCRATCH_RUN FLAG...: stack-source fine
   evaluate_kept_twice "$worlds/complex.json" "$ft_run" "$scratch_run"
 }
 
-static_stack_variant() {  # static_stack_variant NAME MILLION_STEPS FLAG...: the two warm-up fine-tunings of static-stack-source with that budget, with FLAGs added (runs NAME-<M>m, seed 1, and NAME-seed2-<M>m beside it), then evaluate_kept_twice on complex.json
-  local name=$1 budget=$2 lane
-  shift 2
-  train "$name-seed2-${budget}m" finetune --from "$out/static-stack-source/checkpoint.ckpt" "$@" --lr-warmup 100 --steps "${budget}000000" "${pair_flags[@]}" --seed 2 &
+finetune_pair() {  # finetune_pair SOURCE NAME MILLION_STEPS FLAG...: the two warm-up fine-tunings of run SOURCE on complex.json with that budget, with FLAGs added (runs NAME-<M>m, seed 1, and NAME-seed2-<M>m beside it), then evaluate_kept_twice on complex.json
+  local source=$1 name=$2 budget=$3 lane
+  shift 3
+  train "$name-seed2-${budget}m" finetune --from "$out/$source/checkpoint.ckpt" "$@" --lr-warmup 100 --steps "${budget}000000" "${pair_flags[@]}" --seed 2 &
   lane=$!
-  train "$name-${budget}m" finetune --from "$out/static-stack-source/checkpoint.ckpt" "$@" --lr-warmup 100 --steps "${budget}000000" "${stack_pair[@]}"
+  train "$name-${budget}m" finetune --from "$out/$source/checkpoint.ckpt" "$@" --lr-warmup 100 --steps "${budget}000000" "${stack_pair[@]}"
   wait $lane
   evaluate_kept_twice "$worlds/complex.json" "$name-${budget}m" "$name-seed2-${budget}m"
+}
+
+static_stack_variant() {  # static_stack_variant NAME MILLION_STEPS FLAG...: finetune_pair from static-stack-source
+  finetune_pair static-stack-source "$@"
 }
 
 variant_figures() {  # variant_figures FIGURE WHAT RUN=LABEL...: FIGURE_{return,collision}.png of the seed-1 RUNs on complex.json, and FIGURE_seed2_* of their seed-2 twins (NAME-<M>m: NAME-seed2-<M>m)
@@ -439,6 +444,18 @@ for stage in "${stages[@]}"; do
       static_stack_variant static-stack-ft-ms8 4 --config "$root/bench/results/configs/ppo_minibatches8.json"
       variant_figures transfer_reuse "fine-tuned with 8 or 4 minibatches per update, and from scratch" \
         "static-stack-ft-ms8-4m=fine-tuned, 8 minibatches" "static-stack-ft-4m=fine-tuned, 4 minibatches" "moving-stack-scratch-4m=from scratch" ;;
+    transfer-curriculum)
+      # after transfer-static-stack: its source fine-tuned first on simple_moving.json (its room
+      # with two moving columns) for 1M steps with the fine-tuning's recipe, so that it keeps
+      # simple.json's driving and sees columns move; then that policy fine-tuned on complex.json
+      # as transfer-static-stack's, seeds 1 and 2 side by side
+      train curriculum-moving finetune --from "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --lr-warmup 100 --steps 1000000 --action-bound 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245 --seed 1
+      "$asl" eval --policy "$out/curriculum-moving/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_curriculum-moving.json"
+      "$asl" eval --policy "$out/curriculum-moving/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_curriculum-moving-simple.json"
+      evaluate_twice "$out/curriculum-moving/checkpoint.ckpt" "$worlds/complex.json" curriculum-moving-complex  # zero-shot
+      finetune_pair curriculum-moving curriculum-ft 4
+      variant_figures transfer_curriculum "fine-tuned from simple.json then simple_moving.json vs from scratch" \
+        "curriculum-ft-4m=fine-tuned, simple.json then simple_moving.json" "moving-stack-scratch-4m=from scratch" ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
       # its RPPO from scratch; every 245th update's checkpoint kept and evaluated on the 100
