@@ -450,6 +450,7 @@ for stage in "${stages[@]}"; do
       # simple.json's driving and sees columns move; then that policy fine-tuned on complex.json
       # as transfer-static-stack's, seeds 1 and 2 side by side
       train curriculum-moving finetune --from "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --lr-warmup 100 --steps 1000000 --action-bound 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245 --seed 1
+      "$asl" eval --policy "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_static-stack-source-moving.json"
       "$asl" eval --policy "$out/curriculum-moving/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_curriculum-moving.json"
       "$asl" eval --policy "$out/curriculum-moving/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_curriculum-moving-simple.json"
       evaluate_twice "$out/curriculum-moving/checkpoint.ckpt" "$worlds/complex.json" curriculum-moving-complex  # zero-shot
