@@ -128,10 +128,6 @@ finetune_pair() {  # finetune_pair SOURCE NAME MILLION_STEPS FLAG...: the two wa
   evaluate_kept_twice "$worlds/complex.json" "$name-${budget}m" "$name-seed2-${budget}m"
 }
 
-static_stack_variant() {  # static_stack_variant NAME MILLION_STEPS FLAG...: finetune_pair from static-stack-source
-  finetune_pair static-stack-source "$@"
-}
-
 variant_figures() {  # variant_figures FIGURE WHAT RUN=LABEL...: FIGURE_{return,collision}.png of the seed-1 RUNs on complex.json, and FIGURE_seed2_* of their seed-2 twins (NAME-<M>m: NAME-seed2-<M>m)
   local figure=$1 what=$2 arg run y
   shift 2
@@ -407,7 +403,7 @@ for stage in "${stages[@]}"; do
       # its three frames that carry over; against transfer-moving-stack's run from scratch; and
       # beside it the fine-tuning on training seed 2, against transfer-moving-stack's seed-2 one
       train static-stack-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
-      static_stack_variant static-stack-ft 4
+      finetune_pair static-stack-source static-stack-ft 4
       "$asl" eval --policy "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_static-stack-source.json"
       evaluate_twice "$out/static-stack-source/checkpoint.ckpt" "$worlds/complex.json" static-stack-source-complex  # zero-shot
       for y in return collision; do
@@ -420,28 +416,28 @@ for stage in "${stages[@]}"; do
       # after transfer-static-stack: its two fine-tunings with a four times larger entropy
       # bonus (ppo.entropy_coef 0.02 instead of 0.005): their policies' entropy fell to 0.45
       # while they collided with the moving columns; side by side
-      static_stack_variant static-stack-ft-ent02 4 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
+      finetune_pair static-stack-source static-stack-ft-ent02 4 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
       variant_figures transfer_entropy "fine-tuned with entropy bonus 0.02 or 0.005, and from scratch" \
         "static-stack-ft-ent02-4m=fine-tuned, entropy 0.02" "static-stack-ft-4m=fine-tuned, entropy 0.005" "moving-stack-scratch-4m=from scratch" ;;
     transfer-critic-warmup)
       # after transfer-static-stack: its two fine-tunings with the critic trained alone for the
       # first 50 updates (--critic-warmup 50): the policy collects as copied while the copied
       # critic, fitted to simple.json's returns, learns complex.json's; side by side
-      static_stack_variant static-stack-ft-cw50 4 --critic-warmup 50
+      finetune_pair static-stack-source static-stack-ft-cw50 4 --critic-warmup 50
       variant_figures transfer_critic_warmup "fine-tuned with and without a critic warm-up, and from scratch" \
         "static-stack-ft-cw50-4m=fine-tuned, critic warm-up 50" "static-stack-ft-4m=fine-tuned" "moving-stack-scratch-4m=from scratch" ;;
     transfer-entropy-1m)
       # after transfer-entropy: its two fine-tunings with a 1M-step budget, so that the
       # learning rate and the clip range have decayed to their final values by 1M steps (half
       # of 2.01M, where the seed-2 run from scratch is first at the level); side by side
-      static_stack_variant static-stack-ft-ent02 1 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
+      finetune_pair static-stack-source static-stack-ft-ent02 1 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
       variant_figures transfer_entropy_1m "fine-tuned with entropy bonus 0.02 on a 1M or a 4M budget, and from scratch" \
         "static-stack-ft-ent02-1m=fine-tuned, 1M budget" "static-stack-ft-ent02-4m=fine-tuned, 4M budget" "moving-stack-scratch-4m=from scratch" ;;
     transfer-reuse)
       # after transfer-static-stack: its two fine-tunings learning from each sample twice (8
       # minibatches per update, as table2-reuse, where it halved RPPO's collisions at the Table
       # 2 budget); side by side
-      static_stack_variant static-stack-ft-ms8 4 --config "$root/bench/results/configs/ppo_minibatches8.json"
+      finetune_pair static-stack-source static-stack-ft-ms8 4 --config "$root/bench/results/configs/ppo_minibatches8.json"
       variant_figures transfer_reuse "fine-tuned with 8 or 4 minibatches per update, and from scratch" \
         "static-stack-ft-ms8-4m=fine-tuned, 8 minibatches" "static-stack-ft-4m=fine-tuned, 4 minibatches" "moving-stack-scratch-4m=from scratch" ;;
     transfer-curriculum)
