@@ -39,9 +39,10 @@ int RunExportPolicy(Arguments& arguments) {
                      " holds no network tensors (net.*); is it a policy checkpoint?");
   }
   checkpoint.tensors = std::move(kept);
-  // the run's env travels with the policy (its camera above all), since run.json stays behind
+  // the run's env travels with the policy (its camera above all), since run.json stays behind;
+  // a training checkpoint records it itself, an older one takes it from its run.json
   const std::filesystem::path run_json = from.parent_path() / rl::ExplorationRun::kFileName;
-  const bool env_from_run = std::filesystem::exists(run_json);
+  const bool env_from_run = checkpoint.env.is_null() && std::filesystem::exists(run_json);
   if (env_from_run) {
     checkpoint.env = rl::EnvOptionsToJson(rl::LoadExplorationRun(from.parent_path()).env);
   }
@@ -77,9 +78,9 @@ const bool registered = RegisterCommand(
     {"export-policy", "write a checkpoint without its optimiser state (to ship a policy)",
      "asl export-policy --from CKPT --out FILE [--json]\n"
      "  Keeps the network weights, the options, the observation layout, the progress and\n"
-     "  the env of the run's run.json (camera, reward); drops the Adam moments (a third of\n"
-     "  the size). The result drives `asl eval`, `asl explore` and the app, and is a valid\n"
-     "  --from for `asl finetune`; it cannot be resumed.",
+     "  the env it was trained in (camera, reward; an older checkpoint's from its run.json);\n"
+     "  drops the Adam moments (a third of the size). The result drives `asl eval`, `asl\n"
+     "  explore` and the app, and is a valid --from for `asl finetune`; it cannot be resumed.",
      RunExportPolicy});
 
 }  // namespace

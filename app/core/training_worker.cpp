@@ -18,6 +18,7 @@ class RecordingEnv final : public rl::Env {
 
   rl::ObservationSpec observation_spec() const override { return env_->observation_spec(); }
   int num_discrete_actions() const override { return env_->num_discrete_actions(); }
+  nlohmann::json recorded_options() const override { return env_->recorded_options(); }
   void Reset(uint64_t seed, rl::Observation& obs) override { env_->Reset(seed, obs); }
   rl::StepResult Step(const rl::Action& action, rl::Observation& obs) override {
     const rl::StepResult result = env_->Step(action, obs);

@@ -76,6 +76,7 @@ struct D3qnTrainer::Impl {
   TrainerCallbacks callbacks;
   std::function<void(const D3qnUpdateStats&)> on_d3qn_update;
   ObservationSpec env_spec;
+  nlohmann::json recorded_env;  ///< env 0's recorded_options(), written into every checkpoint
   NetworkInput input;
   int frame_size = 0;  // floats per Env frame
   int image_size = 0;  // floats per stacked image
@@ -178,6 +179,7 @@ struct D3qnTrainer::Impl {
     for (const Slot& slot : slots) c.env_rngs.push_back(internal::RngToText(slot.seed_rng));
     c.tensors = agent->ExportTensors(true);
     c.transfer = transfer;
+    c.env = recorded_env;
     return c;
   }
 
@@ -510,6 +512,7 @@ D3qnTrainer::D3qnTrainer(const TrainerOptions& options_in, EnvFactory make_env,
     }
   });
   im.env_spec = im.slots[0].env->observation_spec();
+  im.recorded_env = im.slots[0].env->recorded_options();
   im.num_actions = im.slots[0].env->num_discrete_actions();
   for (int n = 1; n < o.num_envs; ++n) {
     ThrowUnless(im.slots[n].env->observation_spec() == im.env_spec &&

@@ -5,6 +5,7 @@
 
 #include "common/assert.h"
 #include "common/error.h"
+#include "rl/exploration_run.h"
 
 namespace asl::rl {
 namespace {
@@ -71,6 +72,8 @@ ExplorationEnv::ExplorationEnv(const sim::WorldSpec& world, const sim::RobotMode
 }
 
 ExplorationEnv::~ExplorationEnv() = default;
+
+nlohmann::json ExplorationEnv::recorded_options() const { return EnvOptionsToJson(options_); }
 
 ObservationSpec ExplorationEnv::observation_spec() const {
   return {.channels = options_.use_depth ? 4 : 3,

@@ -141,16 +141,18 @@ ExplorationRun LoadExplorationRun(const std::filesystem::path& run_dir) {
 
 namespace {
 
-// The env a checkpoint's run stored: its run folder's run.json, else the checkpoint's own
-// copy (`checkpoint_env`, an exported policy's), else nothing.
+// The env a checkpoint was trained in: the checkpoint's own record (`checkpoint_env`, which
+// every training checkpoint and exported policy carries), else, for a file written before
+// checkpoints recorded it, the run.json beside it, else nothing. The file's own record comes
+// first: a checkpoint copied into another run's folder still acts in its own env.
 std::optional<ExplorationEnvOptions> StoredEnvOptions(const std::filesystem::path& checkpoint,
                                                       const nlohmann::json& checkpoint_env) {
+  if (!checkpoint_env.is_null()) return EnvOptionsFromJson(checkpoint_env, checkpoint.string());
   const std::filesystem::path run_dir = checkpoint.parent_path();
   if (std::filesystem::exists(run_dir / ExplorationRun::kFileName)) {
     return LoadExplorationRun(run_dir).env;
   }
-  if (checkpoint_env.is_null()) return std::nullopt;
-  return EnvOptionsFromJson(checkpoint_env, checkpoint.string());
+  return std::nullopt;
 }
 
 }  // namespace

@@ -59,6 +59,7 @@ struct Trainer::Impl {
   EnvFactory make_env;
   TrainerCallbacks callbacks;
   ObservationSpec env_spec;
+  nlohmann::json recorded_env;  ///< env 0's recorded_options(), written into every checkpoint
   NetworkInput input;
   int frame_size = 0;  // floats per Env frame
   int image_size = 0;  // floats per stacked image
@@ -169,6 +170,7 @@ struct Trainer::Impl {
     for (const EnvSlot& slot : slots) c.env_rngs.push_back(internal::RngToText(slot.seed_rng));
     c.tensors = agent->ExportTensors(true);
     c.transfer = transfer;
+    c.env = recorded_env;
     return c;
   }
 
@@ -497,6 +499,7 @@ Trainer::Trainer(const TrainerOptions& options_in, EnvFactory make_env, TrainerC
     }
   });
   im.env_spec = im.slots[0].env->observation_spec();
+  im.recorded_env = im.slots[0].env->recorded_options();
   for (int n = 1; n < o.num_envs; ++n) {
     ThrowUnless(im.slots[n].env->observation_spec() == im.env_spec,
                 "Trainer: env " + std::to_string(n) +

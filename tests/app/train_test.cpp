@@ -1,6 +1,7 @@
 // Run ▸ Train with a tiny budget: the training runs on its worker thread, its real episodes
-// and updates reach the plots (the same numbers as the run's episodes.csv), a checkpoint is
-// written at the end and on stop, and closing the window while training asks first.
+// and updates reach the plots (the same numbers as the run's episodes.csv), a checkpoint with
+// the run's env in it is written at the end and on stop, and closing the window while
+// training asks first.
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -14,6 +15,8 @@
 #include "app/gui/main_window.h"
 #include "app/gui/plots/plot_widget.h"
 #include "app/gui/train_controller.h"
+#include "rl/checkpoint.h"
+#include "rl/exploration_run.h"
 
 #include "test_support.h"
 
@@ -119,6 +122,10 @@ void TrainTest::tinyBudgetDeliversTheRunsNumbersToThePlots() {
   const std::filesystem::path dir = run.toStdString();
   QVERIFY(std::filesystem::exists(dir / "checkpoint.ckpt"));
   QCOMPARE(train_->last_checkpoint(), QString::fromStdString((dir / "checkpoint.ckpt").string()));
+  // the checkpoint records the run's env (through the live trace's wrapper of env 0), so that
+  // it acts in that env away from its run.json too
+  QCOMPARE(QString::fromStdString(rl::LoadCheckpoint(dir / "checkpoint.ckpt").env.dump()),
+           QString::fromStdString(rl::EnvOptionsToJson(rl::LoadExplorationRun(dir).env).dump()));
 
   // every episode of the run is a point, with the return the trainer wrote
   const std::vector<double> returns = ReturnsInCsv(dir / "episodes.csv");

@@ -296,6 +296,28 @@ TEST(CliTest, CameraFieldOfViewIsTheRunsAndTravelsWithItsPolicy) {
   const nlohmann::json eval_env = nlohmann::json::parse(evaluated.out).at("env");
   EXPECT_EQ(eval_env.at("camera_horizontal_fov_deg").get<double>(), 87.0);
   EXPECT_EQ(eval_env.at("camera_vertical_fov_deg").get<double>(), 58.0);
+  // so does the training checkpoint itself, copied away from its run folder (a kept
+  // checkpoint_u<N>.ckpt gathered for evaluation elsewhere), and into another run's folder,
+  // whose run.json has the Kinect's 57 x 43 camera
+  const Result narrow =
+      RunAsl({"train", "--world", kSimpleWorld.string(), "--envs", "2", "--steps", "256",
+              "--actor-threads", "1", "--learner-threads", "1", "--out", "other"},
+             dir.path());
+  ASSERT_TRUE(narrow.exited);
+  ASSERT_EQ(narrow.exit_code, 0) << narrow.err;
+  std::filesystem::copy_file(dir.path() / "run" / "checkpoint.ckpt", dir.path() / "away.ckpt");
+  std::filesystem::copy_file(dir.path() / "run" / "checkpoint.ckpt",
+                             dir.path() / "other" / "copied.ckpt");
+  for (const char* copied : {"away.ckpt", "other/copied.ckpt"}) {
+    const Result copied_eval = RunAsl(
+        {"eval", "--policy", copied, "--world", kSimpleWorld.string(), "--episodes", "1", "--json"},
+        dir.path());
+    ASSERT_TRUE(copied_eval.exited);
+    ASSERT_EQ(copied_eval.exit_code, 0) << copied << ": " << copied_eval.err;
+    const nlohmann::json copied_env = nlohmann::json::parse(copied_eval.out).at("env");
+    EXPECT_EQ(copied_env.at("camera_horizontal_fov_deg").get<double>(), 87.0) << copied;
+    EXPECT_EQ(copied_env.at("camera_vertical_fov_deg").get<double>(), 58.0) << copied;
+  }
   const Result from_exported =
       RunAsl({"finetune", "--from", "policy.ckpt", "--world", kSimpleWorld.string(), "--envs", "2",
               "--steps", "256", "--actor-threads", "1", "--learner-threads", "1", "--out", "ft2"},

@@ -101,7 +101,7 @@ TEST(CheckpointTest, RoundTripGivesIdenticalOutputs) {
   EXPECT_EQ(value_a, value_b);
   EXPECT_EQ(b.log_std(), a.log_std());
 
-  // without an env (a training checkpoint) the file says nothing about it
+  // without an env (a file written before checkpoints recorded it) the file says nothing
   Checkpoint no_env = MakeCheckpoint(a);
   SaveCheckpoint(dir / "b.ckpt", no_env);
   EXPECT_TRUE(LoadCheckpoint(dir / "b.ckpt").env.is_null());

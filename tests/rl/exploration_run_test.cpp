@@ -7,6 +7,9 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "rl/checkpoint.h"
+#include "rl/policy.h"
+#include "sim/robot_model.h"
 
 namespace asl::rl {
 namespace {
@@ -153,6 +156,38 @@ TEST(ExplorationRunTest, OtherVersionsAndBadDriveModelsAreRejected) {
   json["env"]["drive_model"] = "hover";
   const std::string message = LoadError(json, "bad_drive");
   EXPECT_NE(message.find("drive_model"), std::string::npos) << message;
+}
+
+TEST(ExplorationRunTest, APolicysOwnEnvRecordComesBeforeARunJsonBesideIt) {
+  // the shipped policy's network with an 87 x 58 degree camera recorded in the file, put in a
+  // folder whose run.json has the Kinect's 57 x 43: the file's own record wins
+  const std::filesystem::path shipped =
+      sim::DefaultAssetsDir() / "policies" / "rppo_simple_to_complex.ckpt";
+  const std::filesystem::path dir = FreshDir("own_env");
+  Checkpoint checkpoint = LoadCheckpoint(shipped);
+  ExplorationEnvOptions wide = EnvOptionsForPolicy(*Policy::Load(shipped), shipped);
+  wide.camera.horizontal_fov_deg = 87.0;
+  wide.camera.vertical_fov_deg = 58.0;
+  checkpoint.env = EnvOptionsToJson(wide);
+  SaveCheckpoint(dir / "policy.ckpt", checkpoint);
+  WriteFileAtomically(dir / ExplorationRun::kFileName, DefaultRunJson().dump());
+  const ExplorationEnvOptions used =
+      EnvOptionsForPolicy(*Policy::Load(dir / "policy.ckpt"), dir / "policy.ckpt");
+  EXPECT_DOUBLE_EQ(used.camera.horizontal_fov_deg, 87.0);
+  EXPECT_DOUBLE_EQ(used.camera.vertical_fov_deg, 58.0);
+
+  // a file without a record (written before checkpoints carried one) takes the run.json's
+  ExplorationRun narrow;
+  narrow.env = wide;
+  narrow.env.camera.horizontal_fov_deg = 60.0;
+  narrow.env.camera.vertical_fov_deg = 45.0;
+  SaveExplorationRun(dir, narrow);
+  checkpoint.env = nullptr;
+  SaveCheckpoint(dir / "older.ckpt", checkpoint);
+  const ExplorationEnvOptions older =
+      EnvOptionsForPolicy(*Policy::Load(dir / "older.ckpt"), dir / "older.ckpt");
+  EXPECT_DOUBLE_EQ(older.camera.horizontal_fov_deg, 60.0);
+  EXPECT_DOUBLE_EQ(older.camera.vertical_fov_deg, 45.0);
 }
 
 }  // namespace

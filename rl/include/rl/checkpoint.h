@@ -63,9 +63,10 @@ struct Checkpoint {
   /// so that a resumed fine-tuning still reports it. Older files without it read as zero.
   TransferReport transfer;
   /// The environment the policy acts in, as its run folder's run.json stores it (rl/
-  /// exploration_run.h, EnvOptionsToJson); null when the file does not say. `asl
-  /// export-policy` fills it in, so that a policy file away from its run folder still sees
-  /// through the camera it was trained with. Training checkpoints leave it to run.json.
+  /// exploration_run.h, EnvOptionsToJson; the trainer writes its env's Env::recorded_options),
+  /// so that a checkpoint or policy file away from its run folder still sees through the
+  /// camera it was trained with. Null when the file does not say (files written before
+  /// training checkpoints recorded it, or an env that records nothing).
   nlohmann::json env;
 };
 

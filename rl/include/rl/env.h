@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 /// @file
 /// The environment contract between the trainer and a task (the exploration environment over
 /// the simulator, or the synthetic test tasks). Torch-free and sim-free.
@@ -117,6 +119,12 @@ class Env {
   /// Applies `action` for one control period and writes the next observation into `obs`.
   /// @pre `Reset` was called since the last step that ended an episode.
   virtual StepResult Step(const Action& action, Observation& obs) = 0;
+
+  /// The env's options as a checkpoint records them, so that a policy file carried away from
+  /// its run folder still acts in the env it was trained in (the exploration env: the "env"
+  /// object of its run.json, camera field of view and rewards included). Null, the default:
+  /// the checkpoint records none. A wrapping Env must pass its inner Env's on.
+  virtual nlohmann::json recorded_options() const { return nullptr; }
 };
 
 /// Makes the environment with index `env_index` in [0, N). Called on the worker thread that

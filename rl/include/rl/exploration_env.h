@@ -65,6 +65,8 @@ class ExplorationEnv final : public Env {
   /// One control period. A collision ends the episode (terminated, r_c); MAX_T truncates it; a
   /// numerical failure of the simulator is counted and truncates it (no reward).
   StepResult Step(const Action& action, Observation& obs) override;
+  /// EnvOptionsToJson(options()): what run.json stores of the env (rl/exploration_run.h).
+  nlohmann::json recorded_options() const override;
 
   /// The (v, ω) an action is applied as (after clipping or table look-up).
   sim::VelocityCommand CommandFor(const Action& action) const;

@@ -45,17 +45,18 @@ void SaveExplorationRun(const std::filesystem::path& run_dir, const ExplorationR
 /// Reads `<run_dir>/run.json`. @throws InputError naming the file and the field.
 ExplorationRun LoadExplorationRun(const std::filesystem::path& run_dir);
 
-/// The env options a policy was trained with: from the run.json beside `checkpoint` when there
-/// is one, else from the checkpoint's own copy (Checkpoint::env, an exported policy's), else
-/// what the policy's observation layout implies (depth, state, camera size).
+/// The env options a policy was trained with: the checkpoint's own record (Checkpoint::env,
+/// which training checkpoints and exported policies carry), else, for an older file without
+/// one, the run.json beside `checkpoint`, else what the policy's observation layout implies
+/// (depth, state, camera size).
 ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,
                                           const std::filesystem::path& checkpoint);
 
 /// Makes `run` a fine-tuning of `source_checkpoint` (transfer learning, as `asl finetune` and
 /// Run ▸ Fine-tune do it): the source's network and observation options, its env as it was
-/// trained (the run.json beside the checkpoint, or the checkpoint's own copy), the env's depth,
-/// state and camera size from the checkpoint's input, and the checkpoint named as the transfer
-/// source. The world, budget, run folder and threads of `run` are kept.
+/// trained (the checkpoint's own record, or for an older file the run.json beside it), the env's
+/// depth, state and camera size from the checkpoint's input, and the checkpoint named as the
+/// transfer source. The world, budget, run folder and threads of `run` are kept.
 /// @throws InputError for a bad checkpoint or run.json.
 void PrepareFineTune(const std::filesystem::path& source_checkpoint, ExplorationRun& run);
 
