@@ -44,7 +44,9 @@
 # transfer-entropy: its two fine-tunings with a 1M-step budget, ~1 h) and transfer-reuse (after
 # transfer-static-stack: its two fine-tunings learning from each sample twice, ~3 h) and
 # transfer-curriculum (after transfer-static-stack: its source fine-tuned on simple_moving.json
-# for 1M steps first, then on complex.json as there, ~2 h) are run only when named.
+# for 1M steps first, then on complex.json as there, ~2 h) and transfer-penalty-stack and
+# transfer-static-1m (after transfer-static-stack: its two fine-tunings with r_c -20, ~3 h, or
+# with a 1M-step budget, ~1 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -453,6 +455,18 @@ for stage in "${stages[@]}"; do
       finetune_pair curriculum-moving curriculum-ft 4
       variant_figures transfer_curriculum "fine-tuned from simple.json then simple_moving.json vs from scratch" \
         "curriculum-ft-4m=fine-tuned, simple.json then simple_moving.json" "moving-stack-scratch-4m=from scratch" ;;
+    transfer-penalty-stack)
+      # after transfer-static-stack: its two fine-tunings with r_c doubled (--collision-reward
+      # -20), which made the one-frame fine-tuning of transfer-penalty steadier; side by side
+      finetune_pair static-stack-source static-stack-ft-rc20 4 --collision-reward -20
+      variant_figures transfer_penalty_stack "fine-tuned with r_c -20 or -10, and from scratch" \
+        "static-stack-ft-rc20-4m=fine-tuned, r_c -20" "static-stack-ft-4m=fine-tuned, r_c -10" "moving-stack-scratch-4m=from scratch" ;;
+    transfer-static-1m)
+      # after transfer-static-stack: its two fine-tunings with a 1M-step budget and the default
+      # entropy bonus (transfer-entropy-1m's with 0.005 instead of 0.02); side by side
+      finetune_pair static-stack-source static-stack-ft 1
+      variant_figures transfer_static_1m "fine-tuned on a 1M or a 4M budget, and from scratch" \
+        "static-stack-ft-1m=fine-tuned, 1M budget" "static-stack-ft-4m=fine-tuned, 4M budget" "moving-stack-scratch-4m=from scratch" ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
       # its RPPO from scratch; every 245th update's checkpoint kept and evaluated on the 100
