@@ -40,8 +40,9 @@
 # run from scratch, and beside it that fine-tuning on training seed 2 against its seed-2 run
 # from scratch, ~3 h) and transfer-entropy and transfer-critic-warmup (after
 # transfer-static-stack: its two fine-tunings with a four times larger entropy bonus, or with
-# the critic trained alone for the first 50 updates, ~3 h each) and transfer-entropy-1m (after
-# transfer-entropy: its two fine-tunings with a 1M-step budget, ~1 h) and transfer-reuse (after
+# the critic trained alone for the first 50 updates, ~3 h each) and transfer-entropy-1m and
+# transfer-entropy-2m (after transfer-entropy: its two fine-tunings with a 1M- or a 2M-step
+# budget, ~1 h and ~1 h 40 min) and transfer-reuse (after
 # transfer-static-stack: its two fine-tunings learning from each sample twice, ~3 h) and
 # transfer-curriculum (after transfer-static-stack: its source fine-tuned on simple_moving.json
 # for 1M steps first, then on complex.json as there, ~2 h) and transfer-penalty-stack and
@@ -435,6 +436,12 @@ for stage in "${stages[@]}"; do
       finetune_pair static-stack-source static-stack-ft-ent02 1 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
       variant_figures transfer_entropy_1m "fine-tuned with entropy bonus 0.02 on a 1M or a 4M budget, and from scratch" \
         "static-stack-ft-ent02-1m=fine-tuned, 1M budget" "static-stack-ft-ent02-4m=fine-tuned, 4M budget" "moving-stack-scratch-4m=from scratch" ;;
+    transfer-entropy-2m)
+      # after transfer-entropy: its two fine-tunings with a 2M-step budget, between
+      # transfer-entropy-1m's (safe at 1M steps, but circling) and its own 4M; side by side
+      finetune_pair static-stack-source static-stack-ft-ent02 2 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
+      variant_figures transfer_entropy_2m "fine-tuned with entropy bonus 0.02 on a 2M budget or 0.005 on 4M, and from scratch" \
+        "static-stack-ft-ent02-2m=fine-tuned, entropy 0.02, 2M budget" "static-stack-ft-4m=fine-tuned, entropy 0.005, 4M budget" "moving-stack-scratch-4m=from scratch" ;;
     transfer-reuse)
       # after transfer-static-stack: its two fine-tunings learning from each sample twice (8
       # minibatches per update, as table2-reuse, where it halved RPPO's collisions at the Table
