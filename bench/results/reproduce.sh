@@ -438,7 +438,8 @@ for stage in "${stages[@]}"; do
         "static-stack-ft-ent02-1m=fine-tuned, 1M budget" "static-stack-ft-ent02-4m=fine-tuned, 4M budget" "moving-stack-scratch-4m=from scratch" ;;
     transfer-entropy-2m)
       # after transfer-entropy: its two fine-tunings with a 2M-step budget, between
-      # transfer-entropy-1m's (safe at 1M steps, but circling) and its own 4M; side by side
+      # transfer-entropy-1m's (safe at 1M steps, but circling) and transfer-entropy's 4M (fast
+      # but colliding); side by side
       finetune_pair static-stack-source static-stack-ft-ent02 2 --config "$root/bench/results/configs/finetune_entropy_0.02.json"
       variant_figures transfer_entropy_2m "fine-tuned with entropy bonus 0.02 on a 2M budget or 0.005 on 4M, and from scratch" \
         "static-stack-ft-ent02-2m=fine-tuned, entropy 0.02, 2M budget" "static-stack-ft-4m=fine-tuned, entropy 0.005, 4M budget" "moving-stack-scratch-4m=from scratch" ;;
