@@ -299,12 +299,11 @@ TEST(CliTest, CameraFieldOfViewIsTheRunsAndTravelsWithItsPolicy) {
   // so does the training checkpoint itself, copied away from its run folder (a kept
   // checkpoint_u<N>.ckpt gathered for evaluation elsewhere), and into another run's folder,
   // whose run.json has the Kinect's 57 x 43 camera
-  const Result narrow =
-      RunAsl({"train", "--world", kSimpleWorld.string(), "--envs", "2", "--steps", "256",
-              "--actor-threads", "1", "--learner-threads", "1", "--out", "other"},
-             dir.path());
-  ASSERT_TRUE(narrow.exited);
-  ASSERT_EQ(narrow.exit_code, 0) << narrow.err;
+  nlohmann::json narrow = run;
+  narrow["env"]["camera_horizontal_fov_deg"] = 57.0;
+  narrow["env"]["camera_vertical_fov_deg"] = 43.0;
+  std::filesystem::create_directories(dir.path() / "other");
+  asl::WriteFileAtomically(dir.path() / "other" / "run.json", narrow.dump());
   std::filesystem::copy_file(dir.path() / "run" / "checkpoint.ckpt", dir.path() / "away.ckpt");
   std::filesystem::copy_file(dir.path() / "run" / "checkpoint.ckpt",
                              dir.path() / "other" / "copied.ckpt");
