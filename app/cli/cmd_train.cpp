@@ -58,7 +58,9 @@ const char* const kFinetuneExtraUsage =
     "                           collects as copied while the critic learns the new world\n"
     "                           (transfer.critic_warmup_updates; default 0)\n"
     "  --source-weight W        start from W * source + (1 - W) * a fresh initialisation\n"
-    "                           (shrink and perturb; the log-std as copied; default 1)\n";
+    "                           (shrink and perturb; the log-std as copied; default 1)\n"
+    "  --reset-log-std          start the policy's log-std (its action noise) at its initial\n"
+    "                           value instead of the source's (transfer.reset_log_std)\n";
 
 bool SameJson(const nlohmann::json& a, const nlohmann::json& b) { return a == b; }
 
@@ -199,6 +201,12 @@ int RunTraining(Arguments& arguments, bool finetune) {
                        "); 1 copies the source as it is, 0.8 keeps 80 % of it");
     }
     run.trainer.transfer.source_weight = source_weight;
+    // a switch only turns it on: without it, a --config's or a resumed run's value stays
+    const bool reset_log_std =
+        arguments.Switch("--reset-log-std") || run.trainer.transfer.reset_log_std;
+    RefuseChangeOnResume(arguments, have_run, out, "--reset-log-std",
+                         reset_log_std != run.trainer.transfer.reset_log_std, "false");
+    run.trainer.transfer.reset_log_std = reset_log_std;
   }
   // after the source's options, so that a fine-tuned network can see more frames than its source
   const long long frame_stack =
@@ -294,6 +302,12 @@ int RunTraining(Arguments& arguments, bool finetune) {
                      "initialisation (the log-std as copied)\n",
                      run.trainer.transfer.source_weight, 1.0 - run.trainer.transfer.source_weight);
       }
+      if (run.trainer.transfer.reset_log_std) {
+        std::fprintf(stderr,
+                     "transfer: the log-std starts at %g (network.initial_log_std), not "
+                     "the source's\n",
+                     run.trainer.network.initial_log_std);
+      }
     }
   }
   std::signal(SIGINT, OnStopSignal);
@@ -329,6 +343,7 @@ int RunTraining(Arguments& arguments, bool finetune) {
     result["transfer_skipped"] = trainer.transfer_report().skipped;
     result["transfer_inflated"] = trainer.transfer_report().inflated_names;
     result["transfer_source_weight"] = run.trainer.transfer.source_weight;
+    result["transfer_reset_log_std"] = run.trainer.transfer.reset_log_std;
   }
   if (json_output) {
     PrintJson(result);

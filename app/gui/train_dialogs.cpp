@@ -282,6 +282,10 @@ TrainerSettingsDialog::TrainerSettingsDialog(const rl::TrainerOptions& options, 
       QStringLiteral("train only the critic for the first M updates; the policy stays as copied"));
   row(QStringLiteral("Fine-tune: weight of the source"), AddDouble("source_weight", 3),
       QStringLiteral("start from W·source + (1 − W)·fresh weights (shrink and perturb); 1: copy"));
+  reset_log_std_ = new QCheckBox(QStringLiteral("start the action noise afresh"));
+  reset_log_std_->setObjectName("reset_log_std");
+  row(QStringLiteral("Fine-tune: log-std"), reset_log_std_,
+      QStringLiteral("the policy's log-std starts at its initial value instead of the source's"));
   error_ = ErrorLabel();
   layout->addWidget(error_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel |
@@ -352,6 +356,7 @@ void TrainerSettingsDialog::SetOptions(const rl::TrainerOptions& options) {
   int_field("freeze_trunk_updates")->setValue(options.transfer.freeze_trunk_updates);
   int_field("critic_warmup_updates")->setValue(options.transfer.critic_warmup_updates);
   double_field("source_weight")->setValue(options.transfer.source_weight);
+  reset_log_std_->setChecked(options.transfer.reset_log_std);
   ShowError(error_, QString());
 }
 
@@ -381,6 +386,7 @@ rl::TrainerOptions TrainerSettingsDialog::options() const {
   options.transfer.freeze_trunk_updates = int_field("freeze_trunk_updates")->value();
   options.transfer.critic_warmup_updates = int_field("critic_warmup_updates")->value();
   options.transfer.source_weight = double_field("source_weight")->value();
+  options.transfer.reset_log_std = reset_log_std_->isChecked();
   return options;
 }
 

@@ -113,6 +113,7 @@ class TrainerSettingsDialog : public QDialog {
 
   rl::TrainerOptions base_;  ///< the fields the form does not show come from here
   QComboBox* sampling_ = nullptr;
+  QCheckBox* reset_log_std_ = nullptr;
   QLabel* error_ = nullptr;
 };
 

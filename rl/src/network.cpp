@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "common/assert.h"
@@ -481,7 +482,8 @@ bool IsInflatable(const NamedTensor& source, const std::vector<int64_t>& target,
 TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
                                    std::vector<torch::Tensor>& params,
                                    const std::vector<NamedTensor>& tensors,
-                                   const TransferFrames& frames, double source_weight) {
+                                   const TransferFrames& frames, double source_weight,
+                                   const std::set<std::string>& keep_own) {
   std::map<std::string, const NamedTensor*> by_name;
   for (const NamedTensor& t : tensors) by_name[t.name] = &t;
   TransferReport report;
@@ -495,6 +497,8 @@ TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
     if (blend) fresh = params[i].detach().clone();
     if (it == by_name.end()) {
       report.skipped_names.push_back(names[i] + " (not in source)");
+    } else if (keep_own.count(names[i])) {
+      report.skipped_names.push_back(names[i] + " (kept its initialisation)");
     } else if (it->second->shape == expected) {
       CopyInto(params[i], *it->second);
       report.copied_names.push_back(names[i]);

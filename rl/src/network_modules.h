@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,11 +41,14 @@ void CopyInto(torch::Tensor& target, const NamedTensor& source);
 /// tensor of the same name and shape, and inflates the first convolution ("net.conv1.weight")
 /// of a source with fewer stacked frames (`frames`). Every copied tensor but "net.log_std" is
 /// then blended with the value it had: source_weight * copy + (1 - source_weight) * before
-/// (TransferOptions::source_weight; 1: a plain copy). The caller resets its optimiser.
+/// (TransferOptions::source_weight; 1: a plain copy). The tensors named in `keep_own` are not
+/// copied: they keep the target's initialisation and are reported skipped (e.g. "net.log_std",
+/// TransferOptions::reset_log_std). The caller resets its optimiser.
 TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
                                    std::vector<torch::Tensor>& params,
                                    const std::vector<NamedTensor>& tensors,
-                                   const TransferFrames& frames, double source_weight = 1.0);
+                                   const TransferFrames& frames, double source_weight = 1.0,
+                                   const std::set<std::string>& keep_own = {});
 
 /// Orthogonal initialisation (Saxe et al.) from our own generator, so a run seed fixes the
 /// weights without touching torch's global generator. Biases are zeroed by the caller.

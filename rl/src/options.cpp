@@ -165,6 +165,11 @@ void Validate(const TrainerOptions& o) {
   }
   Check(o.transfer.source_weight > 0 && o.transfer.source_weight <= 1, "transfer.source_weight",
         "must be in (0, 1] (1: copy the source as it is)", o.transfer.source_weight);
+  if (n.algo == Algo::kD3qn && o.transfer.reset_log_std) {
+    throw InputError(
+        "transfer.reset_log_std: d3qn has no log-std (its actions are discrete); set it to "
+        "false");
+  }
 }
 
 nlohmann::json ToJson(const TrainerOptions& o) {
@@ -244,7 +249,8 @@ nlohmann::json ToJson(const TrainerOptions& o) {
        {{"source_checkpoint", o.transfer.source_checkpoint},
         {"freeze_trunk_updates", o.transfer.freeze_trunk_updates},
         {"critic_warmup_updates", o.transfer.critic_warmup_updates},
-        {"source_weight", o.transfer.source_weight}}},
+        {"source_weight", o.transfer.source_weight},
+        {"reset_log_std", o.transfer.reset_log_std}}},
   };
 }
 
@@ -365,6 +371,7 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
     o.transfer.critic_warmup_updates =
         static_cast<int>(t.Integer("critic_warmup_updates", o.transfer.critic_warmup_updates));
     o.transfer.source_weight = t.Number("source_weight", o.transfer.source_weight);
+    o.transfer.reset_log_std = t.Bool("reset_log_std", o.transfer.reset_log_std);
     t.Finish();
   }
   top.Finish();

@@ -248,6 +248,7 @@ void TrainActionsTest::settingsDialogValidatesLikeTheCli() {
     QVERIFY(dialog.result() != QDialog::Accepted);
     QVERIFY2(dialog.error().contains("critic_warmup_updates"), qPrintable(dialog.error()));
     dialog.int_field("critic_warmup_updates")->setValue(25);
+    dialog.findChild<QCheckBox*>("reset_log_std")->setChecked(true);
     dialog.accept();
     QCOMPARE(dialog.result(), int(QDialog::Accepted));
     QVERIFY(dialog.error().isEmpty());
@@ -265,6 +266,7 @@ void TrainActionsTest::settingsDialogValidatesLikeTheCli() {
   QCOMPARE(train_->trainer_options().ppo.learning_rate_warmup_updates, 100);
   QCOMPARE(train_->trainer_options().transfer.source_weight, 0.8);
   QCOMPARE(train_->trainer_options().transfer.critic_warmup_updates, 25);
+  QVERIFY(train_->trainer_options().transfer.reset_log_std);
 
   // a config file (as asl train --config) with an unknown key: refused with the CLI's message
   const QString config = folder_->filePath("bad.json");

@@ -5,6 +5,8 @@
 // file behind.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -330,6 +332,27 @@ TEST(CliTest, CameraFieldOfViewIsTheRunsAndTravelsWithItsPolicy) {
             87.0);
 }
 
+// The value of `column` in the first update's row of run_dir/updates.csv.
+double FirstUpdateValue(const std::filesystem::path& run_dir, const std::string& column) {
+  std::istringstream updates(asl::ReadFile(run_dir / "updates.csv"));
+  const auto next_row = [&updates] {
+    std::string line, cell;
+    std::getline(updates, line);
+    std::vector<std::string> cells;
+    for (std::istringstream in(line); std::getline(in, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  const std::vector<std::string> columns = next_row();
+  const std::vector<std::string> values = next_row();
+  EXPECT_EQ(columns.size(), values.size());
+  const auto at = std::find(columns.begin(), columns.end(), column) - columns.begin();
+  if (at >= static_cast<long>(std::min(columns.size(), values.size()))) {
+    ADD_FAILURE() << "no " << column << " in the first row of " << run_dir / "updates.csv";
+    return std::nan("");
+  }
+  return std::stod(values[at]);
+}
+
 TEST(CliTest, LrWarmupIsTheRunsAndAResumeKeepsIt) {
   // the shipped policy fine-tuned with a 50-update warm-up: the run stores it, its first update
   // takes a fiftieth of the step size (3e-4 at the start of the schedule), a resume keeps it
@@ -344,24 +367,60 @@ TEST(CliTest, LrWarmupIsTheRunsAndAResumeKeepsIt) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json run = nlohmann::json::parse(asl::ReadFile(dir.path() / "run" / "run.json"));
   EXPECT_EQ(run.at("trainer").at("ppo").at("learning_rate_warmup_updates").get<int>(), 50);
-  std::istringstream updates(asl::ReadFile(dir.path() / "run" / "updates.csv"));
-  const auto next_row = [&updates] {
-    std::string line, cell;
-    std::getline(updates, line);
-    std::vector<std::string> cells;
-    for (std::istringstream in(line); std::getline(in, cell, ',');) cells.push_back(cell);
-    return cells;
-  };
-  const std::vector<std::string> columns = next_row();
-  const std::vector<std::string> values = next_row();
-  ASSERT_EQ(columns.size(), values.size());
-  const auto column = std::find(columns.begin(), columns.end(), "learning_rate") - columns.begin();
-  ASSERT_LT(column, static_cast<long>(columns.size()));
-  EXPECT_NEAR(std::stod(values[column]), 3e-4 / 50, 1e-8);
+  EXPECT_NEAR(FirstUpdateValue(dir.path() / "run", "learning_rate"), 3e-4 / 50, 1e-8);
   ExpectRejected({"finetune", "--out", "run", "--resume", "--lr-warmup", "10", "--steps", "512"},
                  HasSubstr("was started with --lr-warmup 50; drop --lr-warmup"), dir);
   ExpectRejected({"finetune", "--out", "run", "--resume", "--freeze-trunk", "5", "--steps", "512"},
                  HasSubstr("was started with --freeze-trunk 0; drop --freeze-trunk"), dir);
+}
+
+TEST(CliTest, ResetLogStdStartsTheActionNoiseAtItsInitialValue) {
+  // the shipped policy has narrowed its action noise in training (its two-dimensional Gaussian's
+  // entropy is about 0.6 nats): fine-tuned with --reset-log-std, the first update's entropy is
+  // that of the initial log-std, 2 * (0.5 * ln(2 pi e) - 0.5) = 1.8379 nats, to within what one
+  // update's few gradient steps at 3e-4 can move it
+  const TempDir dir;
+  const std::string policy =
+      (kSource / "assets" / "policies" / "rppo_simple_to_complex.ckpt").string();
+  const auto finetune = [&](const std::string& out, bool reset) {
+    std::vector<std::string> arguments = {"finetune",
+                                          "--from",
+                                          policy,
+                                          "--world",
+                                          kSimpleWorld.string(),
+                                          "--envs",
+                                          "2",
+                                          "--steps",
+                                          "256",
+                                          "--actor-threads",
+                                          "1",
+                                          "--learner-threads",
+                                          "1",
+                                          "--out",
+                                          out,
+                                          "--json"};
+    if (reset) arguments.push_back("--reset-log-std");
+    const Result r = RunAsl(arguments, dir.path());
+    EXPECT_TRUE(r.exited);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const nlohmann::json copied = finetune("copied", false);
+  const nlohmann::json reset = finetune("reset", true);
+  const double initial_entropy =
+      2.0 * (0.5 * std::log(2.0 * std::numbers::pi * std::exp(1.0)) - 0.5);
+  EXPECT_NEAR(FirstUpdateValue(dir.path() / "reset", "entropy"), initial_entropy, 0.01);
+  EXPECT_LT(FirstUpdateValue(dir.path() / "copied", "entropy"), initial_entropy - 0.5);
+  EXPECT_TRUE(reset.at("transfer_reset_log_std").get<bool>());
+  EXPECT_FALSE(copied.at("transfer_reset_log_std").get<bool>());
+  EXPECT_EQ(reset.at("transfer_copied").get<int>(), copied.at("transfer_copied").get<int>() - 1);
+  EXPECT_EQ(reset.at("transfer_skipped").get<int>(), copied.at("transfer_skipped").get<int>() + 1);
+  const nlohmann::json run =
+      nlohmann::json::parse(asl::ReadFile(dir.path() / "reset" / "run.json"));
+  EXPECT_TRUE(run.at("trainer").at("transfer").at("reset_log_std").get<bool>());
+  // part of the run: a resume cannot turn it on for a run started without it
+  ExpectRejected({"finetune", "--out", "copied", "--resume", "--reset-log-std", "--steps", "512"},
+                 HasSubstr("was started with --reset-log-std false; drop --reset-log-std"), dir);
 }
 
 TEST(CliTest, FinetuneOntoMoreFramesInflatesTheFirstConvolution) {

@@ -30,6 +30,7 @@ TEST(OptionsTest, JsonRoundTripKeepsEveryField) {
   o.transfer.freeze_trunk_updates = 7;
   o.transfer.critic_warmup_updates = 30;
   o.transfer.source_weight = 0.75;
+  o.transfer.reset_log_std = true;
   const TrainerOptions back = TrainerOptionsFromJson(ToJson(o), "test");
   EXPECT_EQ(ToJson(back), ToJson(o));
   EXPECT_EQ(back.network.algo, Algo::kConv);
@@ -73,6 +74,11 @@ TEST(OptionsTest, ValidateNamesTheField) {
   t.network.algo = Algo::kD3qn;
   t.transfer.critic_warmup_updates = 10;
   EXPECT_THAT([&] { Validate(t); }, ThrowsMessage<InputError>(HasSubstr("d3qn has no critic")));
+  TrainerOptions u;
+  u.network.algo = Algo::kD3qn;
+  u.transfer.reset_log_std = true;
+  EXPECT_THAT([&] { Validate(u); },
+              ThrowsMessage<InputError>(HasSubstr("transfer.reset_log_std: d3qn has no log-std")));
 }
 
 // Every trainer config shipped with the repository (bench/results/configs, used by

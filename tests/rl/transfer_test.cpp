@@ -125,6 +125,34 @@ TEST(TransferTest, SourceWeightBlendsEachCopiedTensorWithItsFreshInitialisation)
   EXPECT_GE(blended_weights, 8);
 }
 
+TEST(TransferTest, AResetLogStdKeepsTheTargetsInitialOneAndCopiesTheRest) {
+  internal::Agent source(SmallNetwork(Algo::kPpo), PpoOptions{}, kInput, 1);
+  internal::Agent target(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 2);
+  // a source that has narrowed its action noise, as a long training run does
+  std::vector<NamedTensor> from_tensors = source.ExportTensors(false);
+  for (NamedTensor& t : from_tensors) {
+    if (t.name == "net.log_std") t.values = {-1.25f, -0.75f};
+  }
+  const auto before = ByName(target.ExportTensors(false));
+  const auto from = ByName(from_tensors);
+
+  const TransferReport report =
+      target.TransferFrom(from_tensors, {}, /*source_weight=*/1.0, /*reset_log_std=*/true);
+  const auto after = ByName(target.ExportTensors(false));
+
+  const std::set<std::string> copied(report.copied_names.begin(), report.copied_names.end());
+  // the plain copy's 19 tensors (the test above) but the log-std
+  EXPECT_EQ(copied.size(), 18u);
+  EXPECT_FALSE(copied.count("net.log_std"));
+  EXPECT_THAT(report.skipped_names, testing::Contains("net.log_std (kept its initialisation)"));
+  // the network's initial_log_std (-0.5) in every action dimension, not the source's
+  EXPECT_EQ(after.at("net.log_std").values, (std::vector<float>{-0.5f, -0.5f}));
+  EXPECT_EQ(after.at("net.log_std").values, before.at("net.log_std").values);
+  for (const std::string& name : copied) {
+    EXPECT_EQ(after.at(name).values, from.at(name).values) << name << " is copied as it is";
+  }
+}
+
 TEST(TransferTest, InflatesTheFirstConvolutionOntoTheNewestOfMoreStackedFrames) {
   NetworkOptions options;
   options.hidden_sizes = {32, 16};

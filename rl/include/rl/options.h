@@ -157,6 +157,11 @@ struct TransferOptions {
   /// towards an initialisation restores that). The policy's log-std is copied unchanged. In
   /// (0, 1]; 1: a plain copy.
   double source_weight = 1.0;
+  /// Start the policy's log-std at network.initial_log_std instead of copying the source's. A
+  /// source trained for long has narrowed its action noise (log-std -0.94 after 2M steps on
+  /// simple.json, from -0.5): copied, the fine-tuning explores the new world with that narrow
+  /// noise. PPO only (D3QN has no log-std).
+  bool reset_log_std = false;
 };
 
 /// Everything a training run needs besides the environments.
