@@ -47,7 +47,9 @@
 # transfer-curriculum (after transfer-static-stack: its source fine-tuned on simple_moving.json
 # for 1M steps first, then on complex.json as there, ~2 h) and transfer-penalty-stack and
 # transfer-static-1m (after transfer-static-stack: its two fine-tunings with r_c -20, ~3 h, or
-# with a 1M-step budget, ~1 h) are run only when named.
+# with a 1M-step budget, ~1 h) and transfer-reset-log-std (after transfer-static-stack: its two
+# fine-tunings with the policy's log-std reset to its initial value, ~3 h) are run only when
+# named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -475,6 +477,14 @@ for stage in "${stages[@]}"; do
       finetune_pair static-stack-source static-stack-ft 1
       variant_figures transfer_static_1m "fine-tuned on a 1M or a 4M budget, and from scratch" \
         "static-stack-ft-1m=fine-tuned, 1M budget" "static-stack-ft-4m=fine-tuned, 4M budget" "moving-stack-scratch-4m=from scratch" ;;
+    transfer-reset-log-std)
+      # after transfer-static-stack: its two fine-tunings with the policy's log-std started at
+      # its initial -0.5 (action noise 0.61) instead of the source's -0.94 (0.39), so that the
+      # fine-tuning explores complex.json as widely as a run from scratch does at its start;
+      # side by side
+      finetune_pair static-stack-source static-stack-ft-logstd 4 --reset-log-std
+      variant_figures transfer_reset_log_std "fine-tuned with the log-std reset or copied, and from scratch" \
+        "static-stack-ft-logstd-4m=fine-tuned, log-std reset" "static-stack-ft-4m=fine-tuned, log-std copied" "moving-stack-scratch-4m=from scratch" ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
       # its RPPO from scratch; every 245th update's checkpoint kept and evaluated on the 100
