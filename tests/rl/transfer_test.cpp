@@ -34,6 +34,15 @@ NetworkOptions SmallNetwork(Algo algo) {
   return options;
 }
 
+// `tensors` with the log-std a long training run narrows the action noise to (-1.25 and -0.75,
+// against the initial -0.5)
+std::vector<NamedTensor> WithNarrowedLogStd(std::vector<NamedTensor> tensors) {
+  for (NamedTensor& t : tensors) {
+    if (t.name == "net.log_std") t.values = {-1.25f, -0.75f};
+  }
+  return tensors;
+}
+
 TEST(TransferTest, CopiesExactlyTheTensorsWithMatchingNameAndShape) {
   internal::Agent source(SmallNetwork(Algo::kPpo), PpoOptions{}, kInput, 1);
   internal::Agent target(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 2);
@@ -87,10 +96,7 @@ TEST(TransferTest, SourceWeightBlendsEachCopiedTensorWithItsFreshInitialisation)
   internal::Agent source(SmallNetwork(Algo::kPpo), PpoOptions{}, kInput, 1);
   internal::Agent target(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 2);
   // a log-std unlike the target's initial one, so that a blend of it would show
-  std::vector<NamedTensor> from_tensors = source.ExportTensors(false);
-  for (NamedTensor& t : from_tensors) {
-    if (t.name == "net.log_std") t.values = {-1.25f, -0.75f};
-  }
+  const std::vector<NamedTensor> from_tensors = WithNarrowedLogStd(source.ExportTensors(false));
   const auto before = ByName(target.ExportTensors(false));
   const auto from = ByName(from_tensors);
   constexpr double kSourceWeight = 0.8;
@@ -128,11 +134,7 @@ TEST(TransferTest, SourceWeightBlendsEachCopiedTensorWithItsFreshInitialisation)
 TEST(TransferTest, AResetLogStdKeepsTheTargetsInitialOneAndCopiesTheRest) {
   internal::Agent source(SmallNetwork(Algo::kPpo), PpoOptions{}, kInput, 1);
   internal::Agent target(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 2);
-  // a source that has narrowed its action noise, as a long training run does
-  std::vector<NamedTensor> from_tensors = source.ExportTensors(false);
-  for (NamedTensor& t : from_tensors) {
-    if (t.name == "net.log_std") t.values = {-1.25f, -0.75f};
-  }
+  const std::vector<NamedTensor> from_tensors = WithNarrowedLogStd(source.ExportTensors(false));
   const auto before = ByName(target.ExportTensors(false));
   const auto from = ByName(from_tensors);
 
