@@ -382,23 +382,11 @@ TEST(CliTest, ResetLogStdStartsTheActionNoiseAtItsInitialValue) {
   const TempDir dir;
   const std::string policy =
       (kSource / "assets" / "policies" / "rppo_simple_to_complex.ckpt").string();
+  const std::string world = kSimpleWorld.string();
   const auto finetune = [&](const std::string& out, bool reset) {
-    std::vector<std::string> arguments = {"finetune",
-                                          "--from",
-                                          policy,
-                                          "--world",
-                                          kSimpleWorld.string(),
-                                          "--envs",
-                                          "2",
-                                          "--steps",
-                                          "256",
-                                          "--actor-threads",
-                                          "1",
-                                          "--learner-threads",
-                                          "1",
-                                          "--out",
-                                          out,
-                                          "--json"};
+    std::vector<std::string> arguments{
+        "finetune", "--from",          policy, "--world",           world, "--envs", "2", "--steps",
+        "256",      "--actor-threads", "1",    "--learner-threads", "1",   "--out",  out, "--json"};
     if (reset) arguments.push_back("--reset-log-std");
     const Result r = RunAsl(arguments, dir.path());
     EXPECT_TRUE(r.exited);
