@@ -48,8 +48,9 @@
 # for 1M steps first, then on complex.json as there, ~2 h) and transfer-penalty-stack and
 # transfer-static-1m (after transfer-static-stack: its two fine-tunings with r_c -20, ~3 h, or
 # with a 1M-step budget, ~1 h) and transfer-reset-log-std (after transfer-static-stack: its two
-# fine-tunings with the policy's log-std reset to its initial value, ~3 h) are run only when
-# named.
+# fine-tunings with the policy's log-std reset to its initial value, ~3 h) and
+# transfer-shrink-stack (after transfer-static-stack: its two fine-tunings from the source
+# blended with a fresh initialisation, ~3 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -485,6 +486,16 @@ for stage in "${stages[@]}"; do
       finetune_pair static-stack-source static-stack-ft-logstd 4 --reset-log-std
       variant_figures transfer_reset_log_std "fine-tuned with the log-std reset or copied, and from scratch" \
         "static-stack-ft-logstd-4m=fine-tuned, log-std reset" "static-stack-ft-4m=fine-tuned, log-std copied" "moving-stack-scratch-4m=from scratch" ;;
+    transfer-shrink-stack)
+      # after transfer-static-stack: its two fine-tunings from its source blended with the
+      # run's own fresh initialisation (--source-weight 0.8: shrink and perturb, as
+      # transfer-shrink's one-frame run); side by side. First the blend itself on simple.json:
+      # the checkpoint of a one-update fine-tuning whose warm-up keeps its step at a millionth
+      train static-stack-source-w08 finetune --from "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --source-weight 0.8 --lr-warmup 1000000 --steps 1024 --seed 1 --actor-threads 1 --learner-threads 1
+      "$asl" eval --policy "$out/static-stack-source-w08/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_static-stack-source-w08-simple.json"
+      finetune_pair static-stack-source static-stack-ft-sp08 4 --source-weight 0.8
+      variant_figures transfer_shrink_stack "fine-tuned from the source blended (weight 0.8) or as it is, and from scratch" \
+        "static-stack-ft-sp08-4m=fine-tuned, source weight 0.8" "static-stack-ft-4m=fine-tuned, source as it is" "moving-stack-scratch-4m=from scratch" ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
       # its RPPO from scratch; every 245th update's checkpoint kept and evaluated on the 100
