@@ -168,7 +168,7 @@ void Validate(const TrainerOptions& o) {
   if (n.algo == Algo::kD3qn && o.transfer.reset_log_std) {
     throw InputError(
         "transfer.reset_log_std: d3qn has no log-std (its actions are discrete); set it to "
-        "false");
+        "false (asl finetune: drop --reset-log-std)");
   }
 }
 
