@@ -23,7 +23,7 @@ STEPS_PER_BIN = 250_880  # 245 updates of 1,024 steps: the checkpoints reproduce
 
 
 def load_run(out, run):
-    """{bin: (non-collision return, collision %)} of run's kept checkpoints (100 episodes), and
+    """{bin: (non-collision return, collision rate)} of run's kept checkpoints (100 episodes), and
     of its last checkpoint where no kept one has that step count (a run that ended between two)."""
     evaluations = {}
     prefix = os.path.join(glob.escape(out), f"eval100_{glob.escape(run)}_checkpoint")
@@ -33,7 +33,7 @@ def load_run(out, run):
             with open(path) as f:
                 data = json.load(f)
             steps = data["policy_trained"]["env_steps"]
-            result = (data["mean_noncollision_return"], 100.0 * data["collision_rate"])
+            result = (data["mean_noncollision_return"], data["collision_rate"])
         except (OSError, ValueError, KeyError, TypeError) as error:
             sys.exit(f"{path}: not an `asl eval --json` result ({error}); evaluate it again")
         evaluations.setdefault(round(steps / STEPS_PER_BIN), result)
@@ -65,8 +65,9 @@ def main():
             if not here:
                 cells.append("–")
                 continue
-            at_level = sum(1 for r, c in here if r >= 40 and c <= 10)
-            cells.append(f"{len(here)}, {at_level}, {statistics.median(c for _, c in here):.0f} %, "
+            at_level = sum(1 for r, c in here if r >= 40 and c <= 0.1)
+            median_collisions = 100 * statistics.median(c for _, c in here)
+            cells.append(f"{len(here)}, {at_level}, {median_collisions:.0f} %, "
                          f"{statistics.median(r for r, _ in here):.1f}")
         print(f"| {b * STEPS_PER_BIN / 1e6:.2f}M | " + " | ".join(cells) + " |")
 
