@@ -50,9 +50,9 @@
 # with a 1M-step budget, ~1 h) and transfer-reset-log-std (after transfer-static-stack: its two
 # fine-tunings with the policy's log-std reset to its initial value, ~3 h) and
 # transfer-shrink-stack (after transfer-static-stack: its two fine-tunings from the source
-# blended with a fresh initialisation, ~3 h) and transfer-static-stack-seed3 (after
+# blended with a fresh initialisation, ~3 h) and transfer-static-stack-seed3 and -seed4 (after
 # transfer-static-stack: its seed-1 fine-tuning and transfer-moving-stack's run from scratch,
-# both on training seed 3, side by side, ~4 h) and transfer-gamma (after transfer-static-stack:
+# both on training seed 3 or 4, side by side, ~4 h each) and transfer-gamma (after transfer-static-stack:
 # its two fine-tunings with a discount of 0.995, ~3 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
@@ -499,17 +499,18 @@ for stage in "${stages[@]}"; do
       finetune_pair static-stack-source static-stack-ft-sp08 4 --source-weight 0.8
       variant_figures transfer_shrink_stack "fine-tuned from the source blended (weight 0.8) or as it is, and from scratch" \
         "static-stack-ft-sp08-4m=fine-tuned, source weight 0.8" "static-stack-ft-4m=fine-tuned, source as it is" "moving-stack-scratch-4m=from scratch" ;;
-    transfer-static-stack-seed3)
+    transfer-static-stack-seed3 | transfer-static-stack-seed4)
       # after transfer-static-stack: its seed-1 fine-tuning and transfer-moving-stack's seed-1
-      # run from scratch, both on training seed 3, side by side (a third draw of the pair)
-      train static-stack-ft-seed3-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 3 &
+      # run from scratch, both on training seed 3 (or 4), side by side: more draws of the pair
+      seed=${stage##*-seed}
+      train "static-stack-ft-seed$seed-4m" finetune --from "$out/static-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed" &
       lane=$!
-      train moving-stack-scratch-seed3-4m train --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 4000000 "${pair_flags[@]}" --seed 3
+      train "moving-stack-scratch-seed$seed-4m" train --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 4000000 "${pair_flags[@]}" --seed "$seed"
       wait $lane
-      evaluate_kept_twice "$worlds/complex.json" static-stack-ft-seed3-4m moving-stack-scratch-seed3-4m
+      evaluate_kept_twice "$worlds/complex.json" "static-stack-ft-seed$seed-4m" "moving-stack-scratch-seed$seed-4m"
       for y in return collision; do
-        "$figures" curves --out "$out/transfer_static_stack_seed3_$y.png" --title "complex.json, 87-degree camera, three frames, training seed 3: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
-          "$out/static-stack-ft-seed3-4m=fine-tuned from simple.json, 3 frames, seed 3" "$out/moving-stack-scratch-seed3-4m=from scratch, 3 frames, seed 3"
+        "$figures" curves --out "$out/transfer_static_stack_seed${seed}_$y.png" --title "complex.json, 87-degree camera, three frames, training seed $seed: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+          "$out/static-stack-ft-seed$seed-4m=fine-tuned from simple.json, 3 frames, seed $seed" "$out/moving-stack-scratch-seed$seed-4m=from scratch, 3 frames, seed $seed"
       done ;;
     transfer-gamma)
       # after transfer-static-stack: its two fine-tunings with a discount of 0.995 instead of
