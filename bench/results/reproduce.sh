@@ -52,8 +52,9 @@
 # transfer-shrink-stack (after transfer-static-stack: its two fine-tunings from the source
 # blended with a fresh initialisation, ~3 h) and transfer-static-stack-seed3 and -seed4 (after
 # transfer-static-stack: its seed-1 fine-tuning and transfer-moving-stack's run from scratch,
-# both on training seed 3 or 4, side by side, ~4 h each) and transfer-gamma (after transfer-static-stack:
-# its two fine-tunings with a discount of 0.995, ~3 h) are run only when named.
+# both on training seed 3 or 4, side by side, ~4 h each) and transfer-gamma (after
+# transfer-static-stack: its two fine-tunings with a discount of 0.995, ~3 h) are run only
+# when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
