@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/cli/cli.h"
 #include "app/cli/exploration_flags.h"
@@ -60,9 +63,25 @@ const char* const kFinetuneExtraUsage =
     "  --source-weight W        start from W * source + (1 - W) * a fresh initialisation\n"
     "                           (shrink and perturb; the log-std as copied; default 1)\n"
     "  --reset-log-std          start the policy's log-std (its action noise) at its initial\n"
-    "                           value instead of the source's (transfer.reset_log_std)\n";
+    "                           value instead of the source's (transfer.reset_log_std)\n"
+    "  --fresh NAMES            tensors or modules, comma-separated, that keep their fresh\n"
+    "                           initialisation, e.g. net.actor.4 (the actor's output layer;\n"
+    "                           transfer.fresh_tensors; the transfer report lists the names)\n";
 
 bool SameJson(const nlohmann::json& a, const nlohmann::json& b) { return a == b; }
+
+// "net.actor.4, net.critic.4" -> {"net.actor.4", "net.critic.4"}; empty items are dropped
+std::vector<std::string> SplitNames(const std::string& text) {
+  std::vector<std::string> names;
+  std::string item;
+  std::istringstream stream(text);
+  while (std::getline(stream, item, ',')) {
+    const size_t first = item.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;
+    names.push_back(item.substr(first, item.find_last_not_of(" \t") - first + 1));
+  }
+  return names;
+}
 
 // A flag that is part of a run's identity: resuming the run with another value is refused.
 void RefuseChangeOnResume(const Arguments& arguments, bool have_run,
@@ -207,6 +226,18 @@ int RunTraining(Arguments& arguments, bool finetune) {
     RefuseChangeOnResume(arguments, have_run, out, "--reset-log-std",
                          reset_log_std != run.trainer.transfer.reset_log_std, "false");
     run.trainer.transfer.reset_log_std = reset_log_std;
+    if (const auto fresh = arguments.Optional("--fresh")) {
+      const std::vector<std::string> names = SplitNames(*fresh);
+      if (names.empty()) {
+        throw InputError(
+            "asl finetune: --fresh needs one or more tensor or module names, "
+            "comma-separated, e.g. --fresh net.actor.4");
+      }
+      RefuseChangeOnResume(arguments, have_run, out, "--fresh",
+                           names != run.trainer.transfer.fresh_tensors,
+                           nlohmann::json(run.trainer.transfer.fresh_tensors).dump());
+      run.trainer.transfer.fresh_tensors = names;
+    }
   }
   // after the source's options, so that a fine-tuned network can see more frames than its source
   const long long frame_stack =
@@ -308,6 +339,10 @@ int RunTraining(Arguments& arguments, bool finetune) {
                      "the source's\n",
                      run.trainer.network.initial_log_std);
       }
+      for (const std::string& name : run.trainer.transfer.fresh_tensors) {
+        std::fprintf(stderr, "transfer: %s keeps its fresh initialisation (--fresh)\n",
+                     name.c_str());
+      }
     }
   }
   std::signal(SIGINT, OnStopSignal);
@@ -344,6 +379,7 @@ int RunTraining(Arguments& arguments, bool finetune) {
     result["transfer_inflated"] = trainer.transfer_report().inflated_names;
     result["transfer_source_weight"] = run.trainer.transfer.source_weight;
     result["transfer_reset_log_std"] = run.trainer.transfer.reset_log_std;
+    result["transfer_fresh_tensors"] = run.trainer.transfer.fresh_tensors;
   }
   if (json_output) {
     PrintJson(result);

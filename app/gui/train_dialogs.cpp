@@ -286,6 +286,12 @@ TrainerSettingsDialog::TrainerSettingsDialog(const rl::TrainerOptions& options, 
   reset_log_std_->setObjectName("reset_log_std");
   row(QStringLiteral("Fine-tune: log-std"), reset_log_std_,
       QStringLiteral("the policy's log-std starts at its initial value instead of the source's"));
+  fresh_tensors_ = new QLineEdit;
+  fresh_tensors_->setObjectName("fresh_tensors");
+  fresh_tensors_->setPlaceholderText(QStringLiteral("e.g. net.actor.4"));
+  row(QStringLiteral("Fine-tune: fresh tensors"), fresh_tensors_,
+      QStringLiteral("modules, comma-separated, that keep their fresh initialisation instead of "
+                     "the source's (net.actor.4: the actor's output layer)"));
   error_ = ErrorLabel();
   layout->addWidget(error_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel |
@@ -357,6 +363,11 @@ void TrainerSettingsDialog::SetOptions(const rl::TrainerOptions& options) {
   int_field("critic_warmup_updates")->setValue(options.transfer.critic_warmup_updates);
   double_field("source_weight")->setValue(options.transfer.source_weight);
   reset_log_std_->setChecked(options.transfer.reset_log_std);
+  QStringList fresh;
+  for (const std::string& name : options.transfer.fresh_tensors) {
+    fresh << QString::fromStdString(name);
+  }
+  fresh_tensors_->setText(fresh.join(QStringLiteral(", ")));
   ShowError(error_, QString());
 }
 
@@ -387,6 +398,11 @@ rl::TrainerOptions TrainerSettingsDialog::options() const {
   options.transfer.critic_warmup_updates = int_field("critic_warmup_updates")->value();
   options.transfer.source_weight = double_field("source_weight")->value();
   options.transfer.reset_log_std = reset_log_std_->isChecked();
+  options.transfer.fresh_tensors.clear();
+  for (const QString& name : fresh_tensors_->text().split(',', Qt::SkipEmptyParts)) {
+    if (!name.trimmed().isEmpty())
+      options.transfer.fresh_tensors.push_back(name.trimmed().toStdString());
+  }
   return options;
 }
 

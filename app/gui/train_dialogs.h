@@ -114,6 +114,7 @@ class TrainerSettingsDialog : public QDialog {
   rl::TrainerOptions base_;  ///< the fields the form does not show come from here
   QComboBox* sampling_ = nullptr;
   QCheckBox* reset_log_std_ = nullptr;
+  QLineEdit* fresh_tensors_ = nullptr;  ///< transfer.fresh_tensors, comma-separated
   QLabel* error_ = nullptr;
 };
 

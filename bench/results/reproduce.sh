@@ -53,8 +53,9 @@
 # blended with a fresh initialisation, ~3 h) and transfer-static-stack-seed3 and -seed4 (after
 # transfer-static-stack: its seed-1 fine-tuning and transfer-moving-stack's run from scratch,
 # both on training seed 3 or 4, side by side, ~4 h each) and transfer-gamma (after
-# transfer-static-stack: its two fine-tunings with a discount of 0.995, ~3 h) are run only
-# when named.
+# transfer-static-stack: its two fine-tunings with a discount of 0.995, ~3 h) and
+# transfer-fresh-head (after transfer-static-stack: its two fine-tunings with the actor's output
+# layer at a fresh initialisation, ~3 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -520,6 +521,14 @@ for stage in "${stages[@]}"; do
       finetune_pair static-stack-source static-stack-ft-g995 4 --config "$root/bench/results/configs/finetune_gamma_0.995.json"
       variant_figures transfer_gamma "fine-tuned with a discount of 0.995 or 0.99, and from scratch" \
         "static-stack-ft-g995-4m=fine-tuned, discount 0.995" "static-stack-ft-4m=fine-tuned, discount 0.99" "moving-stack-scratch-4m=from scratch" ;;
+    transfer-fresh-head)
+      # after transfer-static-stack: its two fine-tunings with the actor's output layer kept at
+      # its fresh initialisation (--fresh net.actor.4), so that the policy starts driving
+      # straight ahead on the source's features and learns its steering in complex.json, as
+      # LP-FT's fresh head does; side by side
+      finetune_pair static-stack-source static-stack-ft-fresh-head 4 --fresh net.actor.4
+      variant_figures transfer_fresh_head "fine-tuned with the actor's output layer fresh or copied, and from scratch" \
+        "static-stack-ft-fresh-head-4m=fine-tuned, fresh actor output layer" "static-stack-ft-4m=fine-tuned, copied" "moving-stack-scratch-4m=from scratch" ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
       # its RPPO from scratch; every 245th update's checkpoint kept and evaluated on the 100

@@ -333,12 +333,10 @@ void Agent::ImportTensors(const std::vector<NamedTensor>& tensors, const std::st
 
 TransferReport Agent::TransferFrom(const std::vector<NamedTensor>& tensors,
                                    const TransferFrames& frames, double source_weight,
-                                   bool reset_log_std) {
+                                   const std::vector<std::string>& fresh) {
   Impl& im = *impl_;
-  std::set<std::string> keep_own;
-  if (reset_log_std) keep_own.insert("net.log_std");
   TransferReport report =
-      CopyMatchingTensors(im.names, im.params, tensors, frames, source_weight, keep_own);
+      CopyMatchingTensors(im.names, im.params, tensors, frames, source_weight, fresh);
   im.ResetOptimizer();
   return report;
 }

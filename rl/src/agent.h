@@ -90,10 +90,11 @@ class Agent {
   /// source with fewer stacked frames (`frames`, rl/checkpoint.h); resets the optimiser.
   /// Each copied tensor but the log-std is blended with its fresh initialisation:
   /// source_weight * source + (1 - source_weight) * fresh (TransferOptions::source_weight).
-  /// reset_log_std: the log-std keeps its initialisation instead (TransferOptions::reset_log_std).
+  /// The tensors `fresh` names keep their initialisation instead (CopyMatchingTensors;
+  /// FreshTensors(TransferOptions)).
   TransferReport TransferFrom(const std::vector<NamedTensor>& tensors,
                               const TransferFrames& frames = {}, double source_weight = 1.0,
-                              bool reset_log_std = false);
+                              const std::vector<std::string>& fresh = {});
 
   NetworkSummary Describe() const;
   const NetworkInput& input() const;

@@ -567,8 +567,9 @@ D3qnTrainer::D3qnTrainer(const TrainerOptions& options_in, EnvFactory make_env,
     im.resumed = true;
   } else if (!o.transfer.source_checkpoint.empty()) {
     const Checkpoint source = LoadCheckpoint(o.transfer.source_checkpoint);
-    im.transfer = im.agent->TransferFrom(source.tensors, internal::FramesOf(source, im.env_spec, o),
-                                         o.transfer.source_weight);
+    im.transfer =
+        im.agent->TransferFrom(source.tensors, internal::FramesOf(source, im.env_spec, o),
+                               o.transfer.source_weight, internal::FreshTensors(o.transfer));
   }
   im.live_steps = im.progress.env_steps;
   im.live_episodes = im.progress.episodes;

@@ -483,9 +483,37 @@ TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
                                    std::vector<torch::Tensor>& params,
                                    const std::vector<NamedTensor>& tensors,
                                    const TransferFrames& frames, double source_weight,
-                                   const std::set<std::string>& keep_own) {
+                                   const std::vector<std::string>& fresh) {
   std::map<std::string, const NamedTensor*> by_name;
   for (const NamedTensor& t : tensors) by_name[t.name] = &t;
+  // a tensor is kept fresh when an entry is its name or its module's ("net.actor.4")
+  const auto kept_fresh_by = [](const std::string& name, const std::string& entry) {
+    return name == entry ||
+           (name.size() > entry.size() && name.compare(0, entry.size(), entry) == 0 &&
+            name[entry.size()] == '.');
+  };
+  std::set<std::string> keep_own;
+  for (const std::string& entry : fresh) {
+    bool matched = false;
+    for (const std::string& name : names) {
+      if (!kept_fresh_by(name, entry)) continue;
+      keep_own.insert(name);
+      matched = true;
+    }
+    if (!matched) {
+      std::set<std::string> modules;
+      for (const std::string& name : names) {
+        // "net.actor.4.weight" is in "net.actor.4"; "net.log_std" is a module of its own
+        const std::string module = name.substr(0, name.rfind('.'));
+        modules.insert(module == "net" ? name : module);
+      }
+      std::string listed;
+      for (const std::string& module : modules) listed += (listed.empty() ? "" : ", ") + module;
+      throw InputError(
+          "transfer.fresh_tensors: '" + entry +
+          "' names no tensor of this network; name a tensor or one of its modules: " + listed);
+    }
+  }
   TransferReport report;
   for (size_t i = 0; i < params.size(); ++i) {
     const auto it = by_name.find(names[i]);
@@ -493,8 +521,8 @@ TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
     const size_t copied_before = report.copied_names.size();
     // the target's own initialisation, for the blend below
     const bool blend = source_weight < 1.0 && names[i] != "net.log_std";
-    torch::Tensor fresh;
-    if (blend) fresh = params[i].detach().clone();
+    torch::Tensor initialised;
+    if (blend) initialised = params[i].detach().clone();
     if (it == by_name.end()) {
       report.skipped_names.push_back(names[i] + " (not in source)");
     } else if (keep_own.count(names[i])) {
@@ -519,7 +547,7 @@ TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
     }
     if (blend && report.copied_names.size() > copied_before) {
       torch::NoGradGuard no_grad;
-      params[i].mul_(source_weight).add_(fresh, 1.0 - source_weight);
+      params[i].mul_(source_weight).add_(initialised, 1.0 - source_weight);
     }
   }
   report.copied = static_cast<int>(report.copied_names.size());

@@ -41,14 +41,17 @@ void CopyInto(torch::Tensor& target, const NamedTensor& source);
 /// tensor of the same name and shape, and inflates the first convolution ("net.conv1.weight")
 /// of a source with fewer stacked frames (`frames`). Every copied tensor but "net.log_std" is
 /// then blended with the value it had: source_weight * copy + (1 - source_weight) * before
-/// (TransferOptions::source_weight; 1: a plain copy). The tensors named in `keep_own` are not
-/// copied: they keep the target's initialisation and are reported skipped (e.g. "net.log_std",
-/// TransferOptions::reset_log_std). The caller resets its optimiser.
+/// (TransferOptions::source_weight; 1: a plain copy). The tensors `fresh` names are not
+/// copied: they keep the target's initialisation and are reported skipped. Each entry of `fresh`
+/// is a tensor's name or its module's ("net.actor.4" keeps "net.actor.4.weight" and
+/// "net.actor.4.bias"; TransferOptions::fresh_tensors, and "net.log_std" for reset_log_std).
+/// @throws InputError "transfer.fresh_tensors: ..." for an entry that names no tensor, listing
+///   the modules there are. The caller resets its optimiser.
 TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
                                    std::vector<torch::Tensor>& params,
                                    const std::vector<NamedTensor>& tensors,
                                    const TransferFrames& frames, double source_weight = 1.0,
-                                   const std::set<std::string>& keep_own = {});
+                                   const std::vector<std::string>& fresh = {});
 
 /// Orthogonal initialisation (Saxe et al.) from our own generator, so a run seed fixes the
 /// weights without touching torch's global generator. Biases are zeroed by the caller.

@@ -170,6 +170,14 @@ void Validate(const TrainerOptions& o) {
         "transfer.reset_log_std: d3qn has no log-std (its actions are discrete); set it to "
         "false (asl finetune: drop --reset-log-std)");
   }
+  for (size_t i = 0; i < o.transfer.fresh_tensors.size(); ++i) {
+    const std::string& name = o.transfer.fresh_tensors[i];
+    if (name.rfind("net.", 0) != 0 || name.size() <= 4) {
+      throw InputError("transfer.fresh_tensors[" + std::to_string(i) + "]: '" + name +
+                       "' is not a network tensor or module; name one as the transfer report "
+                       "lists them, e.g. \"net.actor.4\" (the actor's output layer)");
+    }
+  }
 }
 
 nlohmann::json ToJson(const TrainerOptions& o) {
@@ -250,7 +258,8 @@ nlohmann::json ToJson(const TrainerOptions& o) {
         {"freeze_trunk_updates", o.transfer.freeze_trunk_updates},
         {"critic_warmup_updates", o.transfer.critic_warmup_updates},
         {"source_weight", o.transfer.source_weight},
-        {"reset_log_std", o.transfer.reset_log_std}}},
+        {"reset_log_std", o.transfer.reset_log_std},
+        {"fresh_tensors", o.transfer.fresh_tensors}}},
   };
 }
 
@@ -372,6 +381,13 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
         static_cast<int>(t.Integer("critic_warmup_updates", o.transfer.critic_warmup_updates));
     o.transfer.source_weight = t.Number("source_weight", o.transfer.source_weight);
     o.transfer.reset_log_std = t.Bool("reset_log_std", o.transfer.reset_log_std);
+    if (t.Has("fresh_tensors")) {
+      o.transfer.fresh_tensors.clear();
+      JsonArray names = t.Array("fresh_tensors");
+      for (size_t i = 0; i < names.size(); ++i) {
+        o.transfer.fresh_tensors.push_back(names[i].AsString());
+      }
+    }
     t.Finish();
   }
   top.Finish();

@@ -227,9 +227,11 @@ void QAgent::ImportTensors(const std::vector<NamedTensor>& tensors, const std::s
 }
 
 TransferReport QAgent::TransferFrom(const std::vector<NamedTensor>& tensors,
-                                    const TransferFrames& frames, double source_weight) {
+                                    const TransferFrames& frames, double source_weight,
+                                    const std::vector<std::string>& fresh) {
   Impl& im = *impl_;
-  TransferReport report = CopyMatchingTensors(im.names, im.params, tensors, frames, source_weight);
+  TransferReport report =
+      CopyMatchingTensors(im.names, im.params, tensors, frames, source_weight, fresh);
   UpdateTarget(1.0);
   im.ResetOptimizer();
   return report;

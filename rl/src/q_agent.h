@@ -70,8 +70,10 @@ class QAgent {
   /// result and resets the optimiser.
   /// Each copied tensor but the log-std is blended with its fresh initialisation:
   /// source_weight * source + (1 - source_weight) * fresh (TransferOptions::source_weight).
+  /// The tensors `fresh` names keep their initialisation (TransferOptions::fresh_tensors).
   TransferReport TransferFrom(const std::vector<NamedTensor>& tensors,
-                              const TransferFrames& frames = {}, double source_weight = 1.0);
+                              const TransferFrames& frames = {}, double source_weight = 1.0,
+                              const std::vector<std::string>& fresh = {});
 
   NetworkSummary Describe() const;
   const NetworkInput& input() const;

@@ -169,4 +169,10 @@ void RemoveStaleTemporaries(const std::filesystem::path& folder, const char* fil
   }
 }
 
+std::vector<std::string> FreshTensors(const TransferOptions& transfer) {
+  std::vector<std::string> fresh = transfer.fresh_tensors;
+  if (transfer.reset_log_std) fresh.push_back("net.log_std");
+  return fresh;
+}
+
 }  // namespace asl::rl::internal

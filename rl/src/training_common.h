@@ -14,6 +14,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "rl/checkpoint.h"
 #include "rl/trainer.h"
@@ -92,5 +93,9 @@ void TruncateCsv(const std::filesystem::path& path, const char* header, int colu
 /// Removes "<file>.tmp.*" in `folder`: the temporaries of WriteFileAtomically that a run killed
 /// mid-write leaves behind (the file itself is then still the previous complete version).
 void RemoveStaleTemporaries(const std::filesystem::path& folder, const char* file);
+
+/// What a fine-tuning keeps at its fresh initialisation (the `fresh` of the agents'
+/// TransferFrom): transfer.fresh_tensors, and "net.log_std" when transfer.reset_log_std.
+std::vector<std::string> FreshTensors(const TransferOptions& transfer);
 
 }  // namespace asl::rl::internal

@@ -249,6 +249,13 @@ void TrainActionsTest::settingsDialogValidatesLikeTheCli() {
     QVERIFY2(dialog.error().contains("critic_warmup_updates"), qPrintable(dialog.error()));
     dialog.int_field("critic_warmup_updates")->setValue(25);
     dialog.findChild<QCheckBox*>("reset_log_std")->setChecked(true);
+    // a fresh tensor is named as the transfer report lists it, "net." first
+    auto* fresh = dialog.findChild<QLineEdit*>("fresh_tensors");
+    fresh->setText(QStringLiteral("net.actor.4, actor.2"));
+    dialog.accept();
+    QVERIFY(dialog.result() != QDialog::Accepted);
+    QVERIFY2(dialog.error().contains("transfer.fresh_tensors[1]"), qPrintable(dialog.error()));
+    fresh->setText(QStringLiteral("net.actor.4, , net.critic.4"));
     dialog.accept();
     QCOMPARE(dialog.result(), int(QDialog::Accepted));
     QVERIFY(dialog.error().isEmpty());
@@ -267,6 +274,8 @@ void TrainActionsTest::settingsDialogValidatesLikeTheCli() {
   QCOMPARE(train_->trainer_options().transfer.source_weight, 0.8);
   QCOMPARE(train_->trainer_options().transfer.critic_warmup_updates, 25);
   QVERIFY(train_->trainer_options().transfer.reset_log_std);
+  QCOMPARE(train_->trainer_options().transfer.fresh_tensors,
+           (std::vector<std::string>{"net.actor.4", "net.critic.4"}));
 
   // a config file (as asl train --config) with an unknown key: refused with the CLI's message
   const QString config = folder_->filePath("bad.json");

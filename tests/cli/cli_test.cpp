@@ -411,6 +411,50 @@ TEST(CliTest, ResetLogStdStartsTheActionNoiseAtItsInitialValue) {
                  HasSubstr("was started with --reset-log-std false; drop --reset-log-std"), dir);
 }
 
+TEST(CliTest, FreshKeepsTheNamedModulesAtTheirInitialisation) {
+  const TempDir dir;
+  const std::string policy =
+      (kSource / "assets" / "policies" / "rppo_simple_to_complex.ckpt").string();
+  const std::string world = kSimpleWorld.string();
+  const auto finetune = [&](const std::string& out, const std::vector<std::string>& extra) {
+    std::vector<std::string> arguments{
+        "finetune", "--from",          policy, "--world",           world, "--envs", "2", "--steps",
+        "256",      "--actor-threads", "1",    "--learner-threads", "1",   "--out",  out, "--json"};
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    return RunAsl(arguments, dir.path());
+  };
+  const Result copied = finetune("copied", {});
+  const Result fresh = finetune("fresh", {"--fresh", "net.actor.4, net.log_std"});
+  ASSERT_EQ(copied.exit_code, 0) << copied.err;
+  ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
+  const nlohmann::json c = nlohmann::json::parse(copied.out);
+  const nlohmann::json f = nlohmann::json::parse(fresh.out);
+  // the output layer's weight and bias, and the log-std: three tensors fewer copied
+  EXPECT_EQ(f.at("transfer_copied").get<int>(), c.at("transfer_copied").get<int>() - 3);
+  EXPECT_EQ(f.at("transfer_skipped").get<int>(), c.at("transfer_skipped").get<int>() + 3);
+  const std::vector<std::string> names = {"net.actor.4", "net.log_std"};
+  EXPECT_EQ(f.at("transfer_fresh_tensors").get<std::vector<std::string>>(), names);
+  EXPECT_TRUE(c.at("transfer_fresh_tensors").empty());
+  const nlohmann::json run =
+      nlohmann::json::parse(asl::ReadFile(dir.path() / "fresh" / "run.json"));
+  EXPECT_EQ(run.at("trainer").at("transfer").at("fresh_tensors").get<std::vector<std::string>>(),
+            names);
+
+  // a name that is no module of the network: refused with the modules there are, no folder made
+  ExpectRejected({"finetune", "--from", policy, "--world", world, "--fresh", "net.actr.4",
+                  "--steps", "256", "--out", "typo"},
+                 testing::AllOf(HasSubstr("'net.actr.4' names no tensor of this network"),
+                                HasSubstr("net.actor.4, net.conv1")),
+                 dir);
+  ExpectRejected({"finetune", "--from", policy, "--world", world, "--fresh", " ,", "--steps", "256",
+                  "--out", "x"},
+                 HasSubstr("--fresh needs one or more tensor or module names"), dir);
+  // part of the run: a resume cannot change it
+  ExpectRejected(
+      {"finetune", "--out", "fresh", "--resume", "--fresh", "net.actor", "--steps", "512"},
+      HasSubstr("was started with --fresh [\"net.actor.4\",\"net.log_std\"]; drop --fresh"), dir);
+}
+
 TEST(CliTest, FinetuneOntoMoreFramesInflatesTheFirstConvolution) {
   // the shipped one-frame policy fine-tuned with three frames: every tensor transfers, the
   // first convolution onto the newest frame

@@ -31,10 +31,12 @@ TEST(OptionsTest, JsonRoundTripKeepsEveryField) {
   o.transfer.critic_warmup_updates = 30;
   o.transfer.source_weight = 0.75;
   o.transfer.reset_log_std = true;
+  o.transfer.fresh_tensors = {"net.actor.4", "net.critic.4.bias"};
   const TrainerOptions back = TrainerOptionsFromJson(ToJson(o), "test");
   EXPECT_EQ(ToJson(back), ToJson(o));
   EXPECT_EQ(back.network.algo, Algo::kConv);
   EXPECT_EQ(back.network.hidden_sizes, (std::vector<int>{64, 32, 16}));
+  EXPECT_EQ(back.transfer.fresh_tensors, o.transfer.fresh_tensors);
 }
 
 TEST(OptionsTest, UnknownKeysAndBadNamesAreErrors) {
@@ -79,6 +81,18 @@ TEST(OptionsTest, ValidateNamesTheField) {
   u.transfer.reset_log_std = true;
   EXPECT_THAT([&] { Validate(u); },
               ThrowsMessage<InputError>(HasSubstr("transfer.reset_log_std: d3qn has no log-std")));
+  // a fresh tensor is named as the transfer report lists it, "net." first
+  for (const std::string name : {"actor.4", "", "net."}) {
+    TrainerOptions v;
+    v.transfer.fresh_tensors = {"net.actor.4", name};
+    EXPECT_THAT([&] { Validate(v); },
+                ThrowsMessage<InputError>(HasSubstr("transfer.fresh_tensors[1]: '" + name + "'")))
+        << name;
+  }
+  nlohmann::json w = ToJson(TrainerOptions{});
+  w["transfer"]["fresh_tensors"] = "net.actor.4";
+  EXPECT_THAT([&] { TrainerOptionsFromJson(w, "run.json"); },
+              ThrowsMessage<InputError>(HasSubstr("fresh_tensors")));
 }
 
 // Every trainer config shipped with the repository (bench/results/configs, used by

@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/error.h"
 #include "rl/checkpoint.h"
 
 #include "agent.h"
@@ -139,7 +140,7 @@ TEST(TransferTest, AResetLogStdKeepsTheTargetsInitialOneAndCopiesTheRest) {
   const auto from = ByName(from_tensors);
 
   const TransferReport report =
-      target.TransferFrom(from_tensors, {}, /*source_weight=*/1.0, /*reset_log_std=*/true);
+      target.TransferFrom(from_tensors, {}, /*source_weight=*/1.0, /*fresh=*/{"net.log_std"});
   const auto after = ByName(target.ExportTensors(false));
 
   const std::set<std::string> copied(report.copied_names.begin(), report.copied_names.end());
@@ -153,6 +154,65 @@ TEST(TransferTest, AResetLogStdKeepsTheTargetsInitialOneAndCopiesTheRest) {
   for (const std::string& name : copied) {
     EXPECT_EQ(after.at(name).values, from.at(name).values) << name << " is copied as it is";
   }
+}
+
+TEST(TransferTest, AFreshActorOutputLayerKeepsItsInitialisationAndDrivesStraightAhead) {
+  internal::Agent source(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 1);
+  internal::Agent target(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 2);
+  // a source whose actor has learned to turn: its output bias pushes ω's mean to 0.8
+  std::vector<NamedTensor> from_tensors = source.ExportTensors(false);
+  for (NamedTensor& t : from_tensors) {
+    if (t.name == "net.actor.4.bias") t.values = {0.1f, 0.8f};
+  }
+  const auto before = ByName(target.ExportTensors(false));
+  const auto from = ByName(from_tensors);
+
+  const TransferReport report = target.TransferFrom(from_tensors, {}, 1.0, {"net.actor.4"});
+  const auto after = ByName(target.ExportTensors(false));
+
+  // the module's name keeps both its tensors; every other tensor of the same network is copied
+  const std::set<std::string> fresh = {"net.actor.4.weight", "net.actor.4.bias"};
+  EXPECT_EQ(report.skipped, 2) << ::testing::PrintToString(report.skipped_names);
+  EXPECT_THAT(report.skipped_names,
+              testing::Contains("net.actor.4.bias (kept its initialisation)"));
+  EXPECT_EQ(report.copied + report.skipped, static_cast<int>(after.size()));
+  for (const auto& [name, tensor] : after) {
+    if (fresh.count(name)) {
+      EXPECT_EQ(tensor.values, before.at(name).values) << name << " must keep its init";
+    } else {
+      EXPECT_EQ(tensor.values, from.at(name).values) << name << " is copied as it is";
+    }
+  }
+
+  // the fresh output layer (orthogonal, gain 0.01, zero bias) gives action means near 0 on any
+  // image: the policy drives straight ahead at the mean speed, not as the source steered
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::vector<float> image(3 * 36 * 48), state = {0.3f, -0.2f};
+  for (float& v : image) v = unit(rng);
+  std::array<float, 2> source_mean{}, target_mean{};
+  float source_value = 0, target_value = 0;
+  internal::Agent turning(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 3);
+  turning.TransferFrom(from_tensors);
+  turning.Act(image.data(), state.data(), 1, source_mean.data(), &source_value);
+  target.Act(image.data(), state.data(), 1, target_mean.data(), &target_value);
+  EXPECT_NEAR(source_mean[1], 0.8f, 0.1f);
+  EXPECT_NEAR(target_mean[0], 0.0f, 0.05f);
+  EXPECT_NEAR(target_mean[1], 0.0f, 0.05f);
+  // the critic is copied: the same value as the source's
+  EXPECT_NEAR(target_value, source_value, 1e-5);
+
+  // "net.actor" keeps the whole actor MLP; a name that is no tensor nor module is refused,
+  // with the modules there are
+  internal::Agent whole(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 4);
+  EXPECT_EQ(whole.TransferFrom(from_tensors, {}, 1.0, {"net.actor"}).skipped, 6);
+  internal::Agent typo(SmallNetwork(Algo::kRppo), PpoOptions{}, kInput, 5);
+  EXPECT_THAT([&] { typo.TransferFrom(from_tensors, {}, 1.0, {"net.actr.4"}); },
+              testing::ThrowsMessage<InputError>(testing::AllOf(
+                  testing::HasSubstr("transfer.fresh_tensors: 'net.actr.4' names no tensor"),
+                  testing::HasSubstr("net.actor.4"), testing::HasSubstr("net.critic.4"))));
+  // a prefix is a whole module name: "net.actor.4" is not "net.actor.40", nor "net.act" "net.actor"
+  EXPECT_THROW(typo.TransferFrom(from_tensors, {}, 1.0, {"net.act"}), InputError);
 }
 
 TEST(TransferTest, InflatesTheFirstConvolutionOntoTheNewestOfMoreStackedFrames) {

@@ -162,6 +162,14 @@ struct TransferOptions {
   /// simple.json, from -0.5): copied, the fine-tuning explores the new world with that narrow
   /// noise. PPO only (D3QN has no log-std).
   bool reset_log_std = false;
+  /// Tensors that keep the target's fresh initialisation instead of being copied: each entry is
+  /// a tensor's name or its module's, as the transfer report lists them ("net.actor.4" is the
+  /// actor's output layer, its weight and bias; "net.actor" the whole actor MLP). A fine-tuning
+  /// that keeps the copied features but starts its policy's last layer afresh ("LP-FT", Kumar
+  /// et al. 2022: tuning a copied head with its features distorts the features) then drives
+  /// as a fresh policy does (straight ahead at the mean speed) while it learns the new world
+  /// on the source's features. An entry that names no tensor of the network is an error.
+  std::vector<std::string> fresh_tensors;
 };
 
 /// Everything a training run needs besides the environments.
