@@ -524,8 +524,8 @@ for stage in "${stages[@]}"; do
     transfer-fresh-head)
       # after transfer-static-stack: its two fine-tunings with the actor's output layer kept at
       # its fresh initialisation (--fresh net.actor.4), so that the policy starts driving
-      # straight ahead on the source's features and learns its steering in complex.json, as
-      # LP-FT's fresh head does; side by side
+      # straight ahead on the source's features and learns its steering in complex.json (LP-FT's
+      # new head, tuned with the rest from the first update); side by side
       finetune_pair static-stack-source static-stack-ft-fresh-head 4 --fresh net.actor.4
       variant_figures transfer_fresh_head "fine-tuned with the actor's output layer fresh or copied, and from scratch" \
         "static-stack-ft-fresh-head-4m=fine-tuned, fresh actor output layer" "static-stack-ft-4m=fine-tuned, copied" "moving-stack-scratch-4m=from scratch" ;;

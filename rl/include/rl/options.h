@@ -164,11 +164,11 @@ struct TransferOptions {
   bool reset_log_std = false;
   /// Tensors that keep the target's fresh initialisation instead of being copied: each entry is
   /// a tensor's name or its module's, as the transfer report lists them ("net.actor.4" is the
-  /// actor's output layer, its weight and bias; "net.actor" the whole actor MLP). A fine-tuning
-  /// that keeps the copied features but starts its policy's last layer afresh ("LP-FT", Kumar
-  /// et al. 2022: tuning a copied head with its features distorts the features) then drives
-  /// as a fresh policy does (straight ahead at the mean speed) while it learns the new world
-  /// on the source's features. An entry that names no tensor of the network is an error.
+  /// actor's output layer, its weight and bias; "net.actor" the whole actor MLP). With the
+  /// actor's output layer fresh, the fine-tuning starts on the source's features driving as a
+  /// fresh policy does (straight ahead at 0.3 m/s), not as the source drove its own world: the
+  /// new head of LP-FT (Kumar et al. 2022), here tuned together with the rest from the first
+  /// update. An entry that names no tensor of the network is an error.
   std::vector<std::string> fresh_tensors;
 };
 
