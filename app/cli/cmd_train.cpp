@@ -66,7 +66,9 @@ const char* const kFinetuneExtraUsage =
     "                           value instead of the source's (transfer.reset_log_std)\n"
     "  --fresh NAMES            tensors or modules, comma-separated, that keep their fresh\n"
     "                           initialisation, e.g. net.actor.4 (the actor's output layer;\n"
-    "                           transfer.fresh_tensors; the transfer report lists the names)\n";
+    "                           transfer.fresh_tensors; the transfer report lists the names)\n"
+    "  --fresh-only M           train only the --fresh tensors and the critic for the first M\n"
+    "                           updates, then everything (LP-FT; transfer.fresh_only_updates)\n";
 
 bool SameJson(const nlohmann::json& a, const nlohmann::json& b) { return a == b; }
 
@@ -209,6 +211,8 @@ int RunTraining(Arguments& arguments, bool finetune) {
         arguments, have_run, out, "--freeze-trunk", run.trainer.transfer.freeze_trunk_updates);
     run.trainer.transfer.critic_warmup_updates = UpdateCountFlag(
         arguments, have_run, out, "--critic-warmup", run.trainer.transfer.critic_warmup_updates);
+    run.trainer.transfer.fresh_only_updates = UpdateCountFlag(
+        arguments, have_run, out, "--fresh-only", run.trainer.transfer.fresh_only_updates);
     const double source_weight =
         arguments.Number("--source-weight", run.trainer.transfer.source_weight);
     RefuseChangeOnResume(arguments, have_run, out, "--source-weight",

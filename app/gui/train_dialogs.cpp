@@ -292,6 +292,9 @@ TrainerSettingsDialog::TrainerSettingsDialog(const rl::TrainerOptions& options, 
   row(QStringLiteral("Fine-tune: fresh tensors"), fresh_tensors_,
       QStringLiteral("modules, comma-separated, that keep their fresh initialisation instead of "
                      "the source's (net.actor.4: the actor's output layer)"));
+  row(QStringLiteral("Fine-tune: fresh tensors only (updates)"), AddInt("fresh_only_updates"),
+      QStringLiteral("train only the fresh tensors and the critic for the first M updates, then "
+                     "everything (LP-FT)"));
   error_ = ErrorLabel();
   layout->addWidget(error_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel |
@@ -368,6 +371,7 @@ void TrainerSettingsDialog::SetOptions(const rl::TrainerOptions& options) {
     fresh << QString::fromStdString(name);
   }
   fresh_tensors_->setText(fresh.join(QStringLiteral(", ")));
+  int_field("fresh_only_updates")->setValue(options.transfer.fresh_only_updates);
   ShowError(error_, QString());
 }
 
@@ -403,6 +407,7 @@ rl::TrainerOptions TrainerSettingsDialog::options() const {
     if (!name.trimmed().isEmpty())
       options.transfer.fresh_tensors.push_back(name.trimmed().toStdString());
   }
+  options.transfer.fresh_only_updates = int_field("fresh_only_updates")->value();
   return options;
 }
 

@@ -55,7 +55,9 @@
 # scratch, both on training seed 3, 4 or 5, side by side, ~4 h each) and transfer-gamma (after
 # transfer-static-stack: its two fine-tunings with a discount of 0.995, ~3 h) and
 # transfer-fresh-head (after transfer-static-stack: its two fine-tunings with the actor's output
-# layer at a fresh initialisation, ~3 h) are run only when named.
+# layer at a fresh initialisation, ~3 h) and transfer-lp-ft (after transfer-fresh-head: its two
+# fine-tunings with that fresh layer trained alone with the critic for the first 100 updates,
+# ~3 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -529,6 +531,14 @@ for stage in "${stages[@]}"; do
       finetune_pair static-stack-source static-stack-ft-fresh-head 4 --fresh net.actor.4
       variant_figures transfer_fresh_head "fine-tuned with the actor's output layer fresh or copied, and from scratch" \
         "static-stack-ft-fresh-head-4m=fine-tuned, fresh actor output layer" "static-stack-ft-4m=fine-tuned, copied" "moving-stack-scratch-4m=from scratch" ;;
+    transfer-lp-ft)
+      # after transfer-fresh-head: its two fine-tunings with the fresh output layer trained
+      # alone, with the critic, for the first 100 updates (--fresh-only 100), the trunk, the
+      # relational block and the copied actor layers as copied, then everything (LP-FT:
+      # the head fitted to the source's features before they are tuned); side by side
+      finetune_pair static-stack-source static-stack-ft-lpft 4 --fresh net.actor.4 --fresh-only 100
+      variant_figures transfer_lp_ft "fine-tuned as LP-FT, with the fresh output layer trained alone first or not, and from scratch" \
+        "static-stack-ft-lpft-4m=fine-tuned, LP-FT" "static-stack-ft-fresh-head-4m=fine-tuned, fresh output layer" "moving-stack-scratch-4m=from scratch" ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
       # its RPPO from scratch; every 245th update's checkpoint kept and evaluated on the 100

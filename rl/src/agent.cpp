@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include "common/assert.h"
@@ -54,6 +55,7 @@ struct Agent::Impl {
   std::vector<torch::Tensor> params;  // the same parameters
   std::vector<bool> is_trunk;
   std::vector<bool> is_critic;  // the critic's own MLP ("net.critic.*")
+  std::vector<bool> is_fresh;   // what UpdateSchedule::fresh_only trains besides the critic
   AdamState adam;
 
   void ResetOptimizer() { adam.Reset(params); }
@@ -92,7 +94,9 @@ struct Agent::Impl {
   std::vector<bool> Frozen(const UpdateSchedule& schedule) const {
     std::vector<bool> frozen(params.size(), false);
     for (size_t i = 0; i < params.size(); ++i) {
-      frozen[i] = (schedule.freeze_trunk && is_trunk[i]) || (schedule.critic_only && !is_critic[i]);
+      frozen[i] = (schedule.freeze_trunk && is_trunk[i]) ||
+                  (schedule.critic_only && !is_critic[i]) ||
+                  (schedule.fresh_only && !is_critic[i] && !is_fresh[i]);
     }
     return frozen;
   }
@@ -110,6 +114,7 @@ Agent::Agent(const NetworkOptions& network, const PpoOptions& ppo, const Network
     impl_->params.push_back(item.value());
     impl_->is_trunk.push_back(item.key().rfind("conv", 0) == 0);
     impl_->is_critic.push_back(item.key().rfind("critic.", 0) == 0);
+    impl_->is_fresh.push_back(false);
   }
   impl_->ResetOptimizer();
 }
@@ -339,6 +344,12 @@ TransferReport Agent::TransferFrom(const std::vector<NamedTensor>& tensors,
       CopyMatchingTensors(im.names, im.params, tensors, frames, source_weight, fresh);
   im.ResetOptimizer();
   return report;
+}
+
+void Agent::SetFreshTensors(const std::vector<std::string>& fresh) {
+  Impl& im = *impl_;
+  const std::set<std::string> named = ResolveFreshTensors(im.names, fresh);
+  for (size_t i = 0; i < im.names.size(); ++i) im.is_fresh[i] = named.count(im.names[i]) > 0;
 }
 
 double MeasureMatmulGflops(int threads, int size, double min_seconds) {

@@ -37,6 +37,9 @@ struct UpdateSchedule {
   /// train only the critic's MLP (TransferOptions::critic_warmup_updates): everything the
   /// policy's output depends on stays untouched
   bool critic_only = false;
+  /// train only the critic's MLP and the tensors Agent::SetFreshTensors names
+  /// (TransferOptions::fresh_only_updates): the trunk and every copied policy tensor stay
+  bool fresh_only = false;
 };
 
 /// Averages over the gradient steps of one update.
@@ -95,6 +98,11 @@ class Agent {
   TransferReport TransferFrom(const std::vector<NamedTensor>& tensors,
                               const TransferFrames& frames = {}, double source_weight = 1.0,
                               const std::vector<std::string>& fresh = {});
+
+  /// The tensors an update with UpdateSchedule::fresh_only trains besides the critic: each
+  /// entry a tensor's name or its module's, as TransferFrom's `fresh` (none before this call).
+  /// @throws InputError "transfer.fresh_tensors: ..." for an entry that names no tensor.
+  void SetFreshTensors(const std::vector<std::string>& fresh);
 
   NetworkSummary Describe() const;
   const NetworkInput& input() const;

@@ -479,25 +479,20 @@ bool IsInflatable(const NamedTensor& source, const std::vector<int64_t>& target,
 
 }  // namespace
 
-TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
-                                   std::vector<torch::Tensor>& params,
-                                   const std::vector<NamedTensor>& tensors,
-                                   const TransferFrames& frames, double source_weight,
-                                   const std::vector<std::string>& fresh) {
-  std::map<std::string, const NamedTensor*> by_name;
-  for (const NamedTensor& t : tensors) by_name[t.name] = &t;
+std::set<std::string> ResolveFreshTensors(const std::vector<std::string>& names,
+                                          const std::vector<std::string>& fresh) {
   // a tensor is kept fresh when an entry is its name or its module's ("net.actor.4")
   const auto kept_fresh_by = [](const std::string& name, const std::string& entry) {
     return name == entry ||
            (name.size() > entry.size() && name.compare(0, entry.size(), entry) == 0 &&
             name[entry.size()] == '.');
   };
-  std::set<std::string> keep_own;
+  std::set<std::string> named;
   for (const std::string& entry : fresh) {
     bool matched = false;
     for (const std::string& name : names) {
       if (!kept_fresh_by(name, entry)) continue;
-      keep_own.insert(name);
+      named.insert(name);
       matched = true;
     }
     if (!matched) {
@@ -514,6 +509,17 @@ TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
           "' names no tensor of this network; name a tensor or one of its modules: " + listed);
     }
   }
+  return named;
+}
+
+TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
+                                   std::vector<torch::Tensor>& params,
+                                   const std::vector<NamedTensor>& tensors,
+                                   const TransferFrames& frames, double source_weight,
+                                   const std::vector<std::string>& fresh) {
+  std::map<std::string, const NamedTensor*> by_name;
+  for (const NamedTensor& t : tensors) by_name[t.name] = &t;
+  const std::set<std::string> keep_own = ResolveFreshTensors(names, fresh);
   TransferReport report;
   for (size_t i = 0; i < params.size(); ++i) {
     const auto it = by_name.find(names[i]);

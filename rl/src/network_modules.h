@@ -37,16 +37,22 @@ std::string ShapeText(const std::vector<int64_t>& shape);
 /// Copies `source`'s values into `target` (same shape; the caller checked).
 void CopyInto(torch::Tensor& target, const NamedTensor& source);
 
+/// The names among `names` that the entries of `fresh` name: an entry is a tensor's name or its
+/// module's ("net.actor.4" names "net.actor.4.weight" and "net.actor.4.bias").
+/// @throws InputError "transfer.fresh_tensors: ..." for an entry that names no tensor, listing
+///   the modules there are.
+std::set<std::string> ResolveFreshTensors(const std::vector<std::string>& names,
+                                          const std::vector<std::string>& fresh);
+
 /// The transfer both agents share: copies into `params` (named `names`, "net.*") every source
 /// tensor of the same name and shape, and inflates the first convolution ("net.conv1.weight")
 /// of a source with fewer stacked frames (`frames`). Every copied tensor but "net.log_std" is
 /// then blended with the value it had: source_weight * copy + (1 - source_weight) * before
 /// (TransferOptions::source_weight; 1: a plain copy). The tensors `fresh` names are not
 /// copied: they keep the target's initialisation and are reported skipped. Each entry of `fresh`
-/// is a tensor's name or its module's ("net.actor.4" keeps "net.actor.4.weight" and
-/// "net.actor.4.bias"; TransferOptions::fresh_tensors, and "net.log_std" for reset_log_std).
-/// @throws InputError "transfer.fresh_tensors: ..." for an entry that names no tensor, listing
-///   the modules there are. The caller resets its optimiser.
+/// is resolved by ResolveFreshTensors (TransferOptions::fresh_tensors, and "net.log_std" for
+/// reset_log_std), which throws for an entry that names no tensor. The caller resets its
+/// optimiser.
 TransferReport CopyMatchingTensors(const std::vector<std::string>& names,
                                    std::vector<torch::Tensor>& params,
                                    const std::vector<NamedTensor>& tensors,

@@ -178,6 +178,25 @@ void Validate(const TrainerOptions& o) {
                        "lists them, e.g. \"net.actor.4\" (the actor's output layer)");
     }
   }
+  Check(o.transfer.fresh_only_updates >= 0, "transfer.fresh_only_updates", "must be >= 0",
+        o.transfer.fresh_only_updates);
+  if (o.transfer.fresh_only_updates > 0) {
+    if (n.algo == Algo::kD3qn) {
+      throw InputError(
+          "transfer.fresh_only_updates: PPO only (d3qn has no critic to train beside the fresh "
+          "tensors); set it to 0");
+    }
+    if (o.transfer.fresh_tensors.empty() && !o.transfer.reset_log_std) {
+      throw InputError(
+          "transfer.fresh_only_updates: there is no fresh tensor to train; name one in "
+          "transfer.fresh_tensors (asl finetune --fresh net.actor.4) or set it to 0");
+    }
+    if (o.transfer.critic_warmup_updates > 0) {
+      throw InputError(
+          "transfer.fresh_only_updates: not together with transfer.critic_warmup_updates (the "
+          "critic already learns in the fresh-only updates); set one of them to 0");
+    }
+  }
 }
 
 nlohmann::json ToJson(const TrainerOptions& o) {
@@ -259,7 +278,8 @@ nlohmann::json ToJson(const TrainerOptions& o) {
         {"critic_warmup_updates", o.transfer.critic_warmup_updates},
         {"source_weight", o.transfer.source_weight},
         {"reset_log_std", o.transfer.reset_log_std},
-        {"fresh_tensors", o.transfer.fresh_tensors}}},
+        {"fresh_tensors", o.transfer.fresh_tensors},
+        {"fresh_only_updates", o.transfer.fresh_only_updates}}},
   };
 }
 
@@ -388,6 +408,8 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
         o.transfer.fresh_tensors.push_back(names[i].AsString());
       }
     }
+    o.transfer.fresh_only_updates =
+        static_cast<int>(t.Integer("fresh_only_updates", o.transfer.fresh_only_updates));
     t.Finish();
   }
   top.Finish();

@@ -362,19 +362,24 @@ RunSummary Trainer::Impl::Run() {
     const double schedule_progress = double(start.env_steps) / double(options.total_steps);
     const bool transferring = !options.transfer.source_checkpoint.empty();
     const int64_t critic_warmup = transferring ? options.transfer.critic_warmup_updates : 0;
+    const int64_t fresh_only = transferring ? options.transfer.fresh_only_updates : 0;
     internal::UpdateSchedule schedule;
     schedule.critic_only = start.updates < critic_warmup;
-    // the learning-rate warm-up starts again when the policy starts learning after a critic
-    // warm-up: its Adam state is as fresh then as the critic's was at the start
+    schedule.fresh_only = start.updates < fresh_only;
+    // the learning-rate warm-up starts again when the whole network starts learning after a
+    // first stage that trained part of it (the options allow one of the two): the Adam state
+    // of the rest is as fresh then as the first stage's was at the start
+    const int64_t first_stage = critic_warmup + fresh_only;
     const int64_t warmup_update =
-        schedule.critic_only ? start.updates : start.updates - critic_warmup;
+        start.updates < first_stage ? start.updates : start.updates - first_stage;
     schedule.clip_epsilon =
         LinearSchedule(options.ppo.clip_epsilon, options.ppo.clip_epsilon_final, schedule_progress);
     schedule.learning_rate = LinearSchedule(options.ppo.learning_rate,
                                             options.ppo.learning_rate_final, schedule_progress) *
                              WarmupFactor(warmup_update, options.ppo.learning_rate_warmup_updates);
-    // the critic-only updates leave the trunk untouched too, and updates.csv says so
-    schedule.freeze_trunk = schedule.critic_only ||
+    // the critic-only and fresh-only updates leave the trunk untouched too, and updates.csv
+    // says so
+    schedule.freeze_trunk = schedule.critic_only || schedule.fresh_only ||
                             (transferring && start.updates < options.transfer.freeze_trunk_updates);
     internal::RolloutView view;
     view.size = static_cast<int>(k);
@@ -537,6 +542,9 @@ Trainer::Trainer(const TrainerOptions& options_in, EnvFactory make_env, TrainerC
     im.transfer =
         im.agent->TransferFrom(source.tensors, internal::FramesOf(source, im.env_spec, o),
                                o.transfer.source_weight, internal::FreshTensors(o.transfer));
+  }
+  if (!o.transfer.source_checkpoint.empty() && o.transfer.fresh_only_updates > 0) {
+    im.agent->SetFreshTensors(internal::FreshTensors(o.transfer));
   }
   im.live_steps = im.progress.env_steps;
   im.live_episodes = im.progress.episodes;

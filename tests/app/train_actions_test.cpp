@@ -277,6 +277,21 @@ void TrainActionsTest::settingsDialogValidatesLikeTheCli() {
   QCOMPARE(train_->trainer_options().transfer.fresh_tensors,
            (std::vector<std::string>{"net.actor.4", "net.critic.4"}));
 
+  // the fresh-only first stage: refused beside the critic warm-up, then taken without it
+  {
+    TrainerSettingsDialog third(train_->trainer_options());
+    third.int_field("fresh_only_updates")->setValue(40);
+    third.accept();
+    QVERIFY(third.result() != QDialog::Accepted);
+    QVERIFY2(third.error().contains("not together with transfer.critic_warmup_updates"),
+             qPrintable(third.error()));
+    third.int_field("critic_warmup_updates")->setValue(0);
+    third.accept();
+    QCOMPARE(third.result(), int(QDialog::Accepted));
+    QCOMPARE(third.options().transfer.fresh_only_updates, 40);
+    QCOMPARE(third.options().transfer.critic_warmup_updates, 0);
+  }
+
   // a config file (as asl train --config) with an unknown key: refused with the CLI's message
   const QString config = folder_->filePath("bad.json");
   WriteText(config, R"({"ppo": {"gama": 0.9}})");

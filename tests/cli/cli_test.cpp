@@ -424,7 +424,8 @@ TEST(CliTest, FreshKeepsTheNamedModulesAtTheirInitialisation) {
     return RunAsl(arguments, dir.path());
   };
   const Result copied = finetune("copied", {});
-  const Result fresh = finetune("fresh", {"--fresh", "net.actor.4, net.log_std"});
+  const Result fresh =
+      finetune("fresh", {"--fresh", "net.actor.4, net.log_std", "--fresh-only", "1"});
   ASSERT_EQ(copied.exit_code, 0) << copied.err;
   ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
   const nlohmann::json c = nlohmann::json::parse(copied.out);
@@ -439,6 +440,11 @@ TEST(CliTest, FreshKeepsTheNamedModulesAtTheirInitialisation) {
       nlohmann::json::parse(asl::ReadFile(dir.path() / "fresh" / "run.json"));
   EXPECT_EQ(run.at("trainer").at("transfer").at("fresh_tensors").get<std::vector<std::string>>(),
             names);
+  EXPECT_EQ(run.at("trainer").at("transfer").at("fresh_only_updates").get<int>(), 1);
+  // the fresh-only first stage needs a fresh tensor to train
+  ExpectRejected({"finetune", "--from", policy, "--world", world, "--fresh-only", "5", "--steps",
+                  "256", "--out", "nofresh"},
+                 HasSubstr("transfer.fresh_only_updates: there is no fresh tensor to train"), dir);
 
   // a name that is no module of the network: refused with the modules there are, no folder made
   ExpectRejected({"finetune", "--from", policy, "--world", world, "--fresh", "net.actr.4",

@@ -32,6 +32,7 @@ TEST(OptionsTest, JsonRoundTripKeepsEveryField) {
   o.transfer.source_weight = 0.75;
   o.transfer.reset_log_std = true;
   o.transfer.fresh_tensors = {"net.actor.4", "net.critic.4.bias"};
+  o.transfer.fresh_only_updates = 12;
   const TrainerOptions back = TrainerOptionsFromJson(ToJson(o), "test");
   EXPECT_EQ(ToJson(back), ToJson(o));
   EXPECT_EQ(back.network.algo, Algo::kConv);
@@ -89,6 +90,24 @@ TEST(OptionsTest, ValidateNamesTheField) {
                 ThrowsMessage<InputError>(HasSubstr("transfer.fresh_tensors[1]: '" + name + "'")))
         << name;
   }
+  // the fresh-only first stage needs a fresh tensor, PPO, and no critic warm-up beside it
+  TrainerOptions x;
+  x.transfer.fresh_only_updates = 5;
+  EXPECT_THAT([&] { Validate(x); },
+              ThrowsMessage<InputError>(HasSubstr("there is no fresh tensor to train")));
+  x.transfer.fresh_tensors = {"net.actor.4"};
+  EXPECT_NO_THROW(Validate(x));
+  x.transfer.critic_warmup_updates = 10;
+  EXPECT_THAT([&] { Validate(x); },
+              ThrowsMessage<InputError>(HasSubstr("not together with transfer.critic_warmup")));
+  x.transfer.critic_warmup_updates = 0;
+  x.network.algo = Algo::kD3qn;
+  EXPECT_THAT([&] { Validate(x); },
+              ThrowsMessage<InputError>(HasSubstr("transfer.fresh_only_updates: PPO only")));
+  TrainerOptions y;
+  y.transfer.fresh_only_updates = -1;
+  EXPECT_THAT([&] { Validate(y); },
+              ThrowsMessage<InputError>(HasSubstr("transfer.fresh_only_updates")));
   nlohmann::json w = ToJson(TrainerOptions{});
   w["transfer"]["fresh_tensors"] = "net.actor.4";
   EXPECT_THAT([&] { TrainerOptionsFromJson(w, "run.json"); },

@@ -419,6 +419,63 @@ TEST(TrainerTest, CriticWarmupTrainsOnlyTheCriticThenEverything) {
   EXPECT_NEAR(learning_rate[2], 0.5e-3, 1e-12);
 }
 
+TEST(TrainerTest, FreshOnlyTrainsTheFreshHeadAndTheCriticThenEverything) {
+  const auto source_file = TrainSource("fresh_only_source");
+  const auto trained_first = [](const std::string& name) {
+    return name.rfind("net.critic.", 0) == 0 || name.rfind("net.actor.4.", 0) == 0;
+  };
+
+  const auto target_dir = TempDir("fresh_only_target");
+  TrainerOptions target = SmallRun(1);
+  target.seed = 11;
+  target.run_dir = target_dir.string();
+  target.transfer.source_checkpoint = source_file.string();
+  target.transfer.fresh_tensors = {"net.actor.4"};
+  target.transfer.fresh_only_updates = 2;
+  target.ppo.learning_rate_warmup_updates = 2;
+  std::vector<bool> frozen;
+  std::vector<double> kl, learning_rate;
+  const auto record = [&](const UpdateStats& u) {
+    frozen.push_back(u.trunk_frozen);
+    kl.push_back(u.approx_kl);
+    learning_rate.push_back(u.learning_rate);
+  };
+  const auto run_to = [&](int updates) {
+    TrainerOptions o = target;
+    o.resume = updates > 1;
+    o.total_steps = SmallRun(updates).total_steps;
+    Trainer(o, Factory(), {.on_episode = {}, .on_update = record, .on_gradient_step = {}}).Run();
+    return NetworkTensors(target_dir / Trainer::kCheckpointFile);
+  };
+  // the second fresh-only update is a resumed run's: the fresh tensors are named again then
+  run_to(1);
+  const auto probed = run_to(2);
+  const auto before = NetworkTensors(source_file);
+  int critic_changed = 0;
+  for (const auto& [name, values] : before) {
+    if (name.rfind("net.critic.", 0) == 0) critic_changed += probed.at(name) != values;
+    // bit for bit: the trunk, the relational block and the copied actor layers as copied
+    if (!trained_first(name)) EXPECT_EQ(probed.at(name), values) << name;
+  }
+  EXPECT_GT(critic_changed, 0);
+  EXPECT_EQ(frozen, (std::vector<bool>{true, true}));
+  // the policy moved in both updates, through its fresh output layer alone
+  ASSERT_EQ(kl.size(), 2u);
+  EXPECT_GT(kl[0], 0.0);
+  EXPECT_GT(kl[1], 0.0);
+
+  // the update after them trains the whole network, its learning rate warming up again
+  const auto after = run_to(3);
+  EXPECT_NE(after.at("net.actor.0.weight"), probed.at("net.actor.0.weight"));
+  EXPECT_NE(after.at("net.conv1.weight"), probed.at("net.conv1.weight"));
+  EXPECT_NE(after.at("net.log_std"), probed.at("net.log_std"));
+  EXPECT_EQ(frozen, (std::vector<bool>{true, true, false}));
+  ASSERT_EQ(learning_rate.size(), 3u);
+  EXPECT_NEAR(learning_rate[0], 0.5e-3, 1e-12);
+  EXPECT_NEAR(learning_rate[1], 1e-3, 1e-12);
+  EXPECT_NEAR(learning_rate[2], 0.5e-3, 1e-12);
+}
+
 TEST(TrainerTest, SourceWeightBlendsTheCopiedNetworkWithTheRunsOwnInitialisation) {
   // two fine-tunings of one source that differ only in transfer.source_weight, the trunk frozen
   // all along: each run's conv1 is w * source + (1 - w) * fresh, with the same fresh weights

@@ -170,6 +170,14 @@ struct TransferOptions {
   /// new head of LP-FT (Kumar et al. 2022), here tuned together with the rest from the first
   /// update. An entry that names no tensor of the network is an error.
   std::vector<std::string> fresh_tensors;
+  /// For the first M updates train only the tensors kept fresh (fresh_tensors, and the log-std
+  /// with reset_log_std) and the critic's MLP: the trunk, the relational blocks and every copied
+  /// actor layer stay as copied, so the new head is fitted to the source's features before they
+  /// are tuned (LP-FT's first stage, Kumar et al. 2022: tuning everything under a fresh head
+  /// distorts the features while the head is still wrong). The learning-rate warm-up starts
+  /// again when the whole network starts learning. The steps of these updates count towards the
+  /// run's budget. PPO only; needs a fresh tensor to train; not with critic_warmup_updates.
+  int fresh_only_updates = 0;
 };
 
 /// Everything a training run needs besides the environments.
