@@ -35,8 +35,9 @@ int RunEval(Arguments& arguments) {
   const std::optional<std::string> csv_path = arguments.Optional("--csv");
 
   std::unique_ptr<rl::Policy> policy = rl::Policy::Load(policy_path);
-  rl::ExplorationEnvOptions env_options = rl::EnvOptionsForPolicy(*policy, policy_path);
-  ReadEnvFlags(arguments, env_options);
+  rl::PolicyEnvSource env_source = rl::PolicyEnvSource::kCheckpoint;
+  rl::ExplorationEnvOptions env_options =
+      PolicyEnvWithFlags(arguments, *policy, policy_path, env_source);
   arguments.Finish();
   env_options.simulator.seed = seed;
   env_options.camera.seed = seed;
@@ -144,6 +145,7 @@ int RunEval(Arguments& arguments) {
                {"policy_trained", {{"updates", trained.updates}, {"env_steps", trained.env_steps}}},
                {"world", world_path},
                {"env", rl::EnvOptionsToJson(env_options)},  // what the policy saw and earned
+               {"env_source", rl::ToString(env_source)},
                {"stochastic", stochastic},
                {"episodes", per_episode},
                {"episode_count", results.size()},

@@ -35,8 +35,8 @@ int RunExplore(Arguments& arguments) {
   options.guidance.enabled = guidance == "frontier";
 
   std::unique_ptr<rl::Policy> policy = rl::Policy::Load(policy_path);
-  options.env = rl::EnvOptionsForPolicy(*policy, policy_path);
-  ReadEnvFlags(arguments, options.env);
+  rl::PolicyEnvSource env_source = rl::PolicyEnvSource::kCheckpoint;
+  options.env = PolicyEnvWithFlags(arguments, *policy, policy_path, env_source);
   arguments.Finish();
 
   const sim::WorldSpec world = sim::LoadWorld(world_path);
@@ -54,6 +54,7 @@ int RunExplore(Arguments& arguments) {
   metrics["world"] = world_path;
   metrics["policy"] = policy_path.string();
   metrics["out"] = out.string();
+  metrics["env_source"] = rl::ToString(env_source);
   if (json_output) {
     PrintJson(metrics);
   } else {

@@ -1,6 +1,7 @@
 #include "app/cli/exploration_flags.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "rl/exploration_run.h"
 
@@ -91,6 +92,26 @@ void ReadEnvFlags(Arguments& arguments, rl::ExplorationEnvOptions& options) {
     throw InputError("asl " + arguments.command() +
                      ": --new-ground-reward must be a finite number (e.g. 0.05)");
   }
+}
+
+rl::ExplorationEnvOptions PolicyEnvWithFlags(Arguments& arguments, const rl::Policy& policy,
+                                             const std::filesystem::path& policy_path,
+                                             rl::PolicyEnvSource& source) {
+  rl::ExplorationEnvOptions options = rl::EnvOptionsForPolicy(policy, policy_path, &source);
+  ReadEnvFlags(arguments, options);
+  if (source == rl::PolicyEnvSource::kObservationLayout) {
+    std::fprintf(stderr,
+                 "asl %s: note: %s records no env of its own and has no run.json beside it: it "
+                 "runs in the default env with the observations it expects (%s %dx%d%s, camera "
+                 "%gx%g degrees); if it was trained in another (a wider camera, other rewards), "
+                 "give that env's flags (e.g. --camera-fov 87) or put its run's run.json beside "
+                 "it\n",
+                 arguments.command().c_str(), policy_path.string().c_str(),
+                 options.use_depth ? "RGB-D" : "RGB", options.camera.width, options.camera.height,
+                 options.include_state ? " with state" : "", options.camera.horizontal_fov_deg,
+                 options.camera.vertical_fov_deg);
+  }
+  return options;
 }
 
 }  // namespace asl::cli

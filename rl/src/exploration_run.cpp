@@ -157,12 +157,30 @@ std::optional<ExplorationEnvOptions> StoredEnvOptions(const std::filesystem::pat
 
 }  // namespace
 
+const char* ToString(PolicyEnvSource source) {
+  switch (source) {
+    case PolicyEnvSource::kCheckpoint:
+      return "checkpoint";
+    case PolicyEnvSource::kRunJson:
+      return "run.json";
+    case PolicyEnvSource::kObservationLayout:
+      return "observation layout";
+  }
+  return "?";
+}
+
 ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,
-                                          const std::filesystem::path& checkpoint) {
+                                          const std::filesystem::path& checkpoint,
+                                          PolicyEnvSource* source) {
   if (std::optional<ExplorationEnvOptions> stored =
           StoredEnvOptions(checkpoint, policy.stored_env())) {
+    if (source) {
+      *source =
+          policy.stored_env().is_null() ? PolicyEnvSource::kRunJson : PolicyEnvSource::kCheckpoint;
+    }
     return *stored;
   }
+  if (source) *source = PolicyEnvSource::kObservationLayout;
   ExplorationEnvOptions options;
   const ObservationSpec spec = policy.env_spec();
   options.use_depth = spec.channels == 4;

@@ -296,6 +296,8 @@ TEST(CliTest, CameraFieldOfViewIsTheRunsAndTravelsWithItsPolicy) {
   ASSERT_TRUE(evaluated.exited);
   ASSERT_EQ(evaluated.exit_code, 0) << evaluated.err;
   const nlohmann::json eval_env = nlohmann::json::parse(evaluated.out).at("env");
+  EXPECT_EQ(nlohmann::json::parse(evaluated.out).at("env_source"), "checkpoint");
+  EXPECT_THAT(evaluated.err, testing::Not(HasSubstr("records no env")));
   EXPECT_EQ(eval_env.at("camera_horizontal_fov_deg").get<double>(), 87.0);
   EXPECT_EQ(eval_env.at("camera_vertical_fov_deg").get<double>(), 58.0);
   // so does the training checkpoint itself, copied away from its run folder (a kept
@@ -409,6 +411,49 @@ TEST(CliTest, ResetLogStdStartsTheActionNoiseAtItsInitialValue) {
   // part of the run: a resume cannot turn it on for a run started without it
   ExpectRejected({"finetune", "--out", "copied", "--resume", "--reset-log-std", "--steps", "512"},
                  HasSubstr("was started with --reset-log-std false; drop --reset-log-std"), dir);
+}
+
+TEST(CliTest, APolicyWithoutAnEnvRecordSaysWhereItsEnvCameFrom) {
+  // the shipped policy was exported before checkpoints recorded their env, and has no run.json
+  // beside it: eval and explore run it in the default env and say so, naming the flags to give
+  const TempDir dir;
+  const std::string shipped =
+      (kSource / "assets" / "policies" / "rppo_simple_to_complex.ckpt").string();
+  const Result alone = RunAsl(
+      {"eval", "--policy", shipped, "--world", kSimpleWorld.string(), "--episodes", "1", "--json"},
+      dir.path());
+  ASSERT_TRUE(alone.exited);
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  EXPECT_EQ(nlohmann::json::parse(alone.out).at("env_source"), "observation layout");
+  EXPECT_THAT(alone.err,
+              testing::AllOf(HasSubstr("asl eval: note: " + shipped + " records no env of its own"),
+                             HasSubstr("RGB-D 80x60 with state, camera 57x43 degrees"),
+                             HasSubstr("--camera-fov 87")));
+  const Result explored = RunAsl({"explore", "--policy", shipped, "--world", kSimpleWorld.string(),
+                                  "--seconds", "2", "--out", "explored", "--json"},
+                                 dir.path());
+  ASSERT_TRUE(explored.exited);
+  ASSERT_EQ(explored.exit_code, 0) << explored.err;
+  EXPECT_EQ(nlohmann::json::parse(explored.out).at("env_source"), "observation layout");
+  EXPECT_THAT(explored.err, HasSubstr("asl explore: note: "));
+  // beside a run.json, it runs in that run's env, without a note
+  const Result trained =
+      RunAsl({"train", "--world", kSimpleWorld.string(), "--depth", "--state", "--camera-fov",
+              "87x58", "--envs", "2", "--steps", "256", "--actor-threads", "1", "--learner-threads",
+              "1", "--out", "its_run"},
+             dir.path());
+  ASSERT_TRUE(trained.exited);
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  std::filesystem::copy_file(shipped, dir.path() / "its_run" / "policy.ckpt");
+  const Result beside = RunAsl({"eval", "--policy", "its_run/policy.ckpt", "--world",
+                                kSimpleWorld.string(), "--episodes", "1", "--json"},
+                               dir.path());
+  ASSERT_TRUE(beside.exited);
+  ASSERT_EQ(beside.exit_code, 0) << beside.err;
+  const nlohmann::json out = nlohmann::json::parse(beside.out);
+  EXPECT_EQ(out.at("env_source"), "run.json");
+  EXPECT_EQ(out.at("env").at("camera_horizontal_fov_deg").get<double>(), 87.0);
+  EXPECT_THAT(beside.err, testing::Not(HasSubstr("records no env")));
 }
 
 TEST(CliTest, FreshKeepsTheNamedModulesAtTheirInitialisation) {

@@ -171,8 +171,10 @@ TEST(ExplorationRunTest, APolicysOwnEnvRecordComesBeforeARunJsonBesideIt) {
   checkpoint.env = EnvOptionsToJson(wide);
   SaveCheckpoint(dir / "policy.ckpt", checkpoint);
   WriteFileAtomically(dir / ExplorationRun::kFileName, DefaultRunJson().dump());
+  PolicyEnvSource source = PolicyEnvSource::kObservationLayout;
   const ExplorationEnvOptions used =
-      EnvOptionsForPolicy(*Policy::Load(dir / "policy.ckpt"), dir / "policy.ckpt");
+      EnvOptionsForPolicy(*Policy::Load(dir / "policy.ckpt"), dir / "policy.ckpt", &source);
+  EXPECT_EQ(source, PolicyEnvSource::kCheckpoint);
   EXPECT_DOUBLE_EQ(used.camera.horizontal_fov_deg, 87.0);
   EXPECT_DOUBLE_EQ(used.camera.vertical_fov_deg, 58.0);
 
@@ -185,9 +187,22 @@ TEST(ExplorationRunTest, APolicysOwnEnvRecordComesBeforeARunJsonBesideIt) {
   checkpoint.env = nullptr;
   SaveCheckpoint(dir / "older.ckpt", checkpoint);
   const ExplorationEnvOptions older =
-      EnvOptionsForPolicy(*Policy::Load(dir / "older.ckpt"), dir / "older.ckpt");
+      EnvOptionsForPolicy(*Policy::Load(dir / "older.ckpt"), dir / "older.ckpt", &source);
+  EXPECT_EQ(source, PolicyEnvSource::kRunJson);
   EXPECT_DOUBLE_EQ(older.camera.horizontal_fov_deg, 60.0);
   EXPECT_DOUBLE_EQ(older.camera.vertical_fov_deg, 45.0);
+
+  // away from any run.json: the default env with the observations the policy expects, and the
+  // caller is told that the camera is a guess
+  const std::filesystem::path away = FreshDir("own_env_away") / "older.ckpt";
+  std::filesystem::copy_file(dir / "older.ckpt", away);
+  const ExplorationEnvOptions guessed = EnvOptionsForPolicy(*Policy::Load(away), away, &source);
+  EXPECT_EQ(source, PolicyEnvSource::kObservationLayout);
+  EXPECT_STREQ(ToString(source), "observation layout");
+  EXPECT_DOUBLE_EQ(guessed.camera.horizontal_fov_deg,
+                   ExplorationEnvOptions{}.camera.horizontal_fov_deg);
+  EXPECT_TRUE(guessed.use_depth);
+  EXPECT_TRUE(guessed.include_state);
 }
 
 }  // namespace

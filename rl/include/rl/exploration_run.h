@@ -45,12 +45,24 @@ void SaveExplorationRun(const std::filesystem::path& run_dir, const ExplorationR
 /// Reads `<run_dir>/run.json`. @throws InputError naming the file and the field.
 ExplorationRun LoadExplorationRun(const std::filesystem::path& run_dir);
 
+/// Where EnvOptionsForPolicy found a policy's env.
+enum class PolicyEnvSource {
+  kCheckpoint,  ///< the checkpoint's own record
+  kRunJson,     ///< the run.json beside an older checkpoint without a record
+  /// neither: the default env with the depth, state and camera size the policy's observations
+  /// imply; a camera field of view or reward it was trained with is not known
+  kObservationLayout,
+};
+/// "checkpoint", "run.json", "observation layout".
+const char* ToString(PolicyEnvSource source);
+
 /// The env options a policy was trained with: the checkpoint's own record (Checkpoint::env,
 /// which training checkpoints and exported policies carry), else, for an older file without
 /// one, the run.json beside `checkpoint`, else what the policy's observation layout implies
-/// (depth, state, camera size).
+/// (depth, state, camera size). `source`, when given, gets which of the three it was.
 ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,
-                                          const std::filesystem::path& checkpoint);
+                                          const std::filesystem::path& checkpoint,
+                                          PolicyEnvSource* source = nullptr);
 
 /// Makes `run` a fine-tuning of `source_checkpoint` (transfer learning, as `asl finetune` and
 /// Run ▸ Fine-tune do it): the source's network and observation options, its env as it was
