@@ -98,19 +98,16 @@ rl::ExplorationEnvOptions PolicyEnvWithFlags(Arguments& arguments, const rl::Pol
                                              const std::filesystem::path& policy_path,
                                              rl::PolicyEnvSource& source) {
   rl::ExplorationEnvOptions options = rl::EnvOptionsForPolicy(policy, policy_path, &source);
-  ReadEnvFlags(arguments, options);
   if (source == rl::PolicyEnvSource::kObservationLayout) {
+    // the env before the flags: what the policy gets unless the flags say otherwise
     std::fprintf(stderr,
-                 "asl %s: note: %s records no env of its own and has no run.json beside it: it "
-                 "runs in the default env with the observations it expects (%s %dx%d%s, camera "
-                 "%gx%g degrees); if it was trained in another (a wider camera, other rewards), "
-                 "give that env's flags (e.g. --camera-fov 87) or put its run's run.json beside "
-                 "it\n",
+                 "asl %s: note: %s runs in %s; if it was trained in another (a wider camera, "
+                 "other rewards), give that env's flags (e.g. --camera-fov 87) or put its run's "
+                 "run.json beside it\n",
                  arguments.command().c_str(), policy_path.string().c_str(),
-                 options.use_depth ? "RGB-D" : "RGB", options.camera.width, options.camera.height,
-                 options.include_state ? " with state" : "", options.camera.horizontal_fov_deg,
-                 options.camera.vertical_fov_deg);
+                 rl::DescribePolicyEnv(source, options).c_str());
   }
+  ReadEnvFlags(arguments, options);
   return options;
 }
 

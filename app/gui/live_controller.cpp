@@ -231,11 +231,14 @@ bool LiveController::SetPolicy(const QString& checkpoint) {
 }
 
 QString LiveController::LoadPolicy(const QString& checkpoint) {
+  QString env_text;
   try {
     // loaded once to check it (each session loads its own: a Policy is one thread's)
     const std::filesystem::path path = checkpoint.toStdString();
     const std::unique_ptr<rl::Policy> policy = rl::Policy::Load(path);
-    rl::EnvOptionsForPolicy(*policy, path);
+    rl::PolicyEnvSource source = rl::PolicyEnvSource::kCheckpoint;
+    const rl::ExplorationEnvOptions env = rl::EnvOptionsForPolicy(*policy, path, &source);
+    env_text = QString::fromStdString(rl::DescribePolicyEnv(source, env));
   } catch (const std::exception& error) {
     QString message = QString::fromUtf8(error.what());
     if (!message.contains(checkpoint)) message = checkpoint + ": " + message;
@@ -243,7 +246,8 @@ QString LiveController::LoadPolicy(const QString& checkpoint) {
   }
   policy_path_ = checkpoint;
   policy_label_->setText(QStringLiteral("policy: %1").arg(QFileInfo(checkpoint).fileName()));
-  policy_label_->setToolTip(checkpoint);
+  // the env it drives in: a policy whose file records none runs in a guessed one
+  policy_label_->setToolTip(QStringLiteral("%1\nruns in %2").arg(checkpoint, env_text));
   return {};
 }
 

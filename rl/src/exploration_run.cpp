@@ -1,6 +1,7 @@
 #include "rl/exploration_run.h"
 
 #include <optional>
+#include <sstream>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -167,6 +168,24 @@ const char* ToString(PolicyEnvSource source) {
       return "observation layout";
   }
   return "?";
+}
+
+std::string DescribePolicyEnv(PolicyEnvSource source, const ExplorationEnvOptions& options) {
+  switch (source) {
+    case PolicyEnvSource::kCheckpoint:
+      return "the env its checkpoint records";
+    case PolicyEnvSource::kRunJson:
+      return "the env of the run.json beside it";
+    case PolicyEnvSource::kObservationLayout:
+      break;
+  }
+  std::ostringstream text;
+  text << "the default env with the observations it expects ("
+       << (options.use_depth ? "RGB-D" : "RGB") << ' ' << options.camera.width << 'x'
+       << options.camera.height << (options.include_state ? " with state" : "") << ", camera "
+       << options.camera.horizontal_fov_deg << 'x' << options.camera.vertical_fov_deg
+       << " degrees): the file records no env of its own and has no run.json beside it";
+  return text.str();
 }
 
 ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,

@@ -402,6 +402,10 @@ void TrainActionsTest::saveAndLoadCheckpoint() {
   // the finished run became the policy of Run Active SLAM
   QCOMPARE(live_->policy_path(), checkpoint);
   QVERIFY(window_->findChild<QLabel*>("policy_label")->text().contains("checkpoint.ckpt"));
+  // and it runs in the env it was trained in, which its checkpoint records
+  QVERIFY(window_->findChild<QLabel*>("policy_label")
+              ->toolTip()
+              .contains("runs in the env its checkpoint records"));
 
   window_->findChild<QAction*>("action_save_checkpoint")->trigger();
   QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join("\n")));

@@ -426,7 +426,8 @@ TEST(CliTest, APolicyWithoutAnEnvRecordSaysWhereItsEnvCameFrom) {
   ASSERT_EQ(alone.exit_code, 0) << alone.err;
   EXPECT_EQ(nlohmann::json::parse(alone.out).at("env_source"), "observation layout");
   EXPECT_THAT(alone.err,
-              testing::AllOf(HasSubstr("asl eval: note: " + shipped + " records no env of its own"),
+              testing::AllOf(HasSubstr("asl eval: note: " + shipped + " runs in the default env"),
+                             HasSubstr("records no env of its own"),
                              HasSubstr("RGB-D 80x60 with state, camera 57x43 degrees"),
                              HasSubstr("--camera-fov 87")));
   const Result explored = RunAsl({"explore", "--policy", shipped, "--world", kSimpleWorld.string(),

@@ -455,7 +455,9 @@ TEST(TrainerTest, FreshOnlyTrainsTheFreshHeadAndTheCriticThenEverything) {
   for (const auto& [name, values] : before) {
     if (name.rfind("net.critic.", 0) == 0) critic_changed += probed.at(name) != values;
     // bit for bit: the trunk, the relational block and the copied actor layers as copied
-    if (!trained_first(name)) EXPECT_EQ(probed.at(name), values) << name;
+    if (!trained_first(name)) {
+      EXPECT_EQ(probed.at(name), values) << name;
+    }
   }
   EXPECT_GT(critic_changed, 0);
   EXPECT_EQ(frozen, (std::vector<bool>{true, true}));

@@ -55,6 +55,11 @@ enum class PolicyEnvSource {
 };
 /// "checkpoint", "run.json", "observation layout".
 const char* ToString(PolicyEnvSource source);
+/// Which env a policy runs in, for a user: "the env its checkpoint records", "the env of the
+/// run.json beside it", or "the default env with the observations it expects (RGB-D 80x60 with
+/// state, camera 57x43 degrees): the file records no env of its own and has no run.json beside
+/// it", `options` being what EnvOptionsForPolicy gave with `source`.
+std::string DescribePolicyEnv(PolicyEnvSource source, const ExplorationEnvOptions& options);
 
 /// The env options a policy was trained with: the checkpoint's own record (Checkpoint::env,
 /// which training checkpoints and exported policies carry), else, for an older file without

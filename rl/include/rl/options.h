@@ -167,8 +167,9 @@ struct TransferOptions {
   /// actor's output layer, its weight and bias; "net.actor" the whole actor MLP). With the
   /// actor's output layer fresh, the fine-tuning starts on the source's features driving as a
   /// fresh policy does (straight ahead at 0.3 m/s), not as the source drove its own world: the
-  /// new head of LP-FT (Kumar et al. 2022), here tuned together with the rest from the first
-  /// update. An entry that names no tensor of the network is an error.
+  /// new head of LP-FT (Kumar et al. 2022), tuned together with the rest from the first update
+  /// unless fresh_only_updates trains it alone first. An entry that names no tensor of the
+  /// network is an error.
   std::vector<std::string> fresh_tensors;
   /// For the first M updates train only the tensors kept fresh (fresh_tensors, and the log-std
   /// with reset_log_std) and the critic's MLP: the trunk, the relational blocks and every copied
