@@ -365,6 +365,23 @@ TEST(TrainerTest, FineTuningCopiesWeightsAndFreezesTheTrunk) {
   EXPECT_NE(after.at("net.actor.0.weight"), before.at("net.actor.0.weight"));
 }
 
+// What the tests of a transfer's first stage read from each update: whether the trunk was
+// frozen, the policy's KL and the learning rate.
+struct UpdateLog {
+  std::vector<bool> frozen;
+  std::vector<double> kl, learning_rate;
+  TrainerCallbacks Callbacks() {
+    return {.on_episode = {},
+            .on_update =
+                [this](const UpdateStats& u) {
+                  frozen.push_back(u.trunk_frozen);
+                  kl.push_back(u.approx_kl);
+                  learning_rate.push_back(u.learning_rate);
+                },
+            .on_gradient_step = {}};
+  }
+};
+
 TEST(TrainerTest, CriticWarmupTrainsOnlyTheCriticThenEverything) {
   const auto source_file = TrainSource("critic_warmup_source");
   const auto is_critic = [](const std::string& name) { return name.rfind("net.critic.", 0) == 0; };
@@ -376,14 +393,8 @@ TEST(TrainerTest, CriticWarmupTrainsOnlyTheCriticThenEverything) {
   target.transfer.source_checkpoint = source_file.string();
   target.transfer.critic_warmup_updates = 2;
   target.ppo.learning_rate_warmup_updates = 2;
-  std::vector<bool> frozen;
-  std::vector<double> kl, learning_rate;
-  const auto record = [&](const UpdateStats& u) {
-    frozen.push_back(u.trunk_frozen);
-    kl.push_back(u.approx_kl);
-    learning_rate.push_back(u.learning_rate);
-  };
-  Trainer(target, Factory(), {.on_episode = {}, .on_update = record, .on_gradient_step = {}}).Run();
+  UpdateLog per_update;
+  Trainer(target, Factory(), per_update.Callbacks()).Run();
   const auto before = NetworkTensors(source_file);
   const auto warmed = NetworkTensors(target_dir / Trainer::kCheckpointFile);
   int critic_changed = 0;
@@ -396,27 +407,27 @@ TEST(TrainerTest, CriticWarmupTrainsOnlyTheCriticThenEverything) {
     }
   }
   EXPECT_GT(critic_changed, 0);
-  EXPECT_EQ(frozen, (std::vector<bool>{true, true}));
+  EXPECT_EQ(per_update.frozen, (std::vector<bool>{true, true}));
   // the policy never moved, so every minibatch saw the rollout's own probabilities
-  for (double k : kl) EXPECT_NEAR(k, 0.0, 1e-6);
+  for (double k : per_update.kl) EXPECT_NEAR(k, 0.0, 1e-6);
 
   // the update after the warm-up trains the whole network
   TrainerOptions resume = target;
   resume.resume = true;
   resume.total_steps = SmallRun(3).total_steps;
-  Trainer(resume, Factory(), {.on_episode = {}, .on_update = record, .on_gradient_step = {}}).Run();
+  Trainer(resume, Factory(), per_update.Callbacks()).Run();
   const auto after = NetworkTensors(target_dir / Trainer::kCheckpointFile);
   EXPECT_NE(after.at("net.actor.0.weight"), warmed.at("net.actor.0.weight"));
   EXPECT_NE(after.at("net.conv1.weight"), warmed.at("net.conv1.weight"));
   EXPECT_NE(after.at("net.log_std"), warmed.at("net.log_std"));
-  EXPECT_EQ(frozen, (std::vector<bool>{true, true, false}));
-  EXPECT_GT(kl.back(), 0.0);
+  EXPECT_EQ(per_update.frozen, (std::vector<bool>{true, true, false}));
+  EXPECT_GT(per_update.kl.back(), 0.0);
   // the learning-rate warm-up (2 updates) ran for the critic, and starts again for the policy,
   // whose Adam state is fresh at update 3 (the schedule's rate is constant: 1e-3)
-  ASSERT_EQ(learning_rate.size(), 3u);
-  EXPECT_NEAR(learning_rate[0], 0.5e-3, 1e-12);
-  EXPECT_NEAR(learning_rate[1], 1e-3, 1e-12);
-  EXPECT_NEAR(learning_rate[2], 0.5e-3, 1e-12);
+  ASSERT_EQ(per_update.learning_rate.size(), 3u);
+  EXPECT_NEAR(per_update.learning_rate[0], 0.5e-3, 1e-12);
+  EXPECT_NEAR(per_update.learning_rate[1], 1e-3, 1e-12);
+  EXPECT_NEAR(per_update.learning_rate[2], 0.5e-3, 1e-12);
 }
 
 TEST(TrainerTest, FreshOnlyTrainsTheFreshHeadAndTheCriticThenEverything) {
@@ -433,18 +444,12 @@ TEST(TrainerTest, FreshOnlyTrainsTheFreshHeadAndTheCriticThenEverything) {
   target.transfer.fresh_tensors = {"net.actor.4"};
   target.transfer.fresh_only_updates = 2;
   target.ppo.learning_rate_warmup_updates = 2;
-  std::vector<bool> frozen;
-  std::vector<double> kl, learning_rate;
-  const auto record = [&](const UpdateStats& u) {
-    frozen.push_back(u.trunk_frozen);
-    kl.push_back(u.approx_kl);
-    learning_rate.push_back(u.learning_rate);
-  };
+  UpdateLog per_update;
   const auto run_to = [&](int updates) {
     TrainerOptions o = target;
     o.resume = updates > 1;
     o.total_steps = SmallRun(updates).total_steps;
-    Trainer(o, Factory(), {.on_episode = {}, .on_update = record, .on_gradient_step = {}}).Run();
+    Trainer(o, Factory(), per_update.Callbacks()).Run();
     return NetworkTensors(target_dir / Trainer::kCheckpointFile);
   };
   // the second fresh-only update is a resumed run's: the fresh tensors are named again then
@@ -460,22 +465,22 @@ TEST(TrainerTest, FreshOnlyTrainsTheFreshHeadAndTheCriticThenEverything) {
     }
   }
   EXPECT_GT(critic_changed, 0);
-  EXPECT_EQ(frozen, (std::vector<bool>{true, true}));
+  EXPECT_EQ(per_update.frozen, (std::vector<bool>{true, true}));
   // the policy moved in both updates, through its fresh output layer alone
-  ASSERT_EQ(kl.size(), 2u);
-  EXPECT_GT(kl[0], 0.0);
-  EXPECT_GT(kl[1], 0.0);
+  ASSERT_EQ(per_update.kl.size(), 2u);
+  EXPECT_GT(per_update.kl[0], 0.0);
+  EXPECT_GT(per_update.kl[1], 0.0);
 
   // the update after them trains the whole network, its learning rate warming up again
   const auto after = run_to(3);
   EXPECT_NE(after.at("net.actor.0.weight"), probed.at("net.actor.0.weight"));
   EXPECT_NE(after.at("net.conv1.weight"), probed.at("net.conv1.weight"));
   EXPECT_NE(after.at("net.log_std"), probed.at("net.log_std"));
-  EXPECT_EQ(frozen, (std::vector<bool>{true, true, false}));
-  ASSERT_EQ(learning_rate.size(), 3u);
-  EXPECT_NEAR(learning_rate[0], 0.5e-3, 1e-12);
-  EXPECT_NEAR(learning_rate[1], 1e-3, 1e-12);
-  EXPECT_NEAR(learning_rate[2], 0.5e-3, 1e-12);
+  EXPECT_EQ(per_update.frozen, (std::vector<bool>{true, true, false}));
+  ASSERT_EQ(per_update.learning_rate.size(), 3u);
+  EXPECT_NEAR(per_update.learning_rate[0], 0.5e-3, 1e-12);
+  EXPECT_NEAR(per_update.learning_rate[1], 1e-3, 1e-12);
+  EXPECT_NEAR(per_update.learning_rate[2], 0.5e-3, 1e-12);
 }
 
 TEST(TrainerTest, SourceWeightBlendsTheCopiedNetworkWithTheRunsOwnInitialisation) {
