@@ -31,10 +31,12 @@ int RunEval(Arguments& arguments) {
     throw InputError("asl eval: --episodes must be in [1, 100000]");
   }
   const bool stochastic = arguments.Switch("--stochastic");
+  const bool average = arguments.Switch("--ema");
   const uint64_t seed = static_cast<uint64_t>(arguments.Integer("--seed", 1000));
   const std::optional<std::string> csv_path = arguments.Optional("--csv");
 
-  std::unique_ptr<rl::Policy> policy = rl::Policy::Load(policy_path);
+  std::unique_ptr<rl::Policy> policy = rl::Policy::Load(
+      policy_path, average ? rl::PolicyWeights::kAverage : rl::PolicyWeights::kTrained);
   rl::PolicyEnvSource env_source = rl::PolicyEnvSource::kCheckpoint;
   rl::ExplorationEnvOptions env_options =
       PolicyEnvWithFlags(arguments, *policy, policy_path, env_source);
@@ -147,6 +149,7 @@ int RunEval(Arguments& arguments) {
                {"env", rl::EnvOptionsToJson(env_options)},  // what the policy saw and earned
                {"env_source", rl::ToString(env_source)},
                {"stochastic", stochastic},
+               {"weights", average ? "moving average" : "trained"},
                {"episodes", per_episode},
                {"episode_count", results.size()},
                {"collision_rate", collision_rate},
@@ -185,6 +188,8 @@ const bool registered = RegisterCommand({
                          "  --world W                the world file\n"
                          "  --episodes E             episodes (default 20)\n"
                          "  --stochastic             sample actions (default: mean actions)\n"
+                         "  --ema                    act with the moving average of the weights\n"
+                         "                           (trained with --ema-decay)\n"
                          "  --seed S                 seed of the episodes (default 1000)\n"
                          "  --csv FILE               also write one row per episode\n") +
              kEnvFlagsUsage + "  --json                   print the result as JSON\n",

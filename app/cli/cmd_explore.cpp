@@ -25,6 +25,7 @@ int RunExplore(Arguments& arguments) {
   if (!(options.max_time_s > 0.0)) throw InputError("asl explore: --seconds must be > 0");
   options.seed = static_cast<uint64_t>(arguments.Integer("--seed", 1));
   options.stochastic = arguments.Switch("--stochastic");
+  const bool average = arguments.Switch("--ema");
   options.slam.particles =
       static_cast<int>(arguments.Integer("--particles", options.slam.particles));
   options.coverage_patience_s = arguments.Number("--patience", options.coverage_patience_s);
@@ -34,7 +35,8 @@ int RunExplore(Arguments& arguments) {
   }
   options.guidance.enabled = guidance == "frontier";
 
-  std::unique_ptr<rl::Policy> policy = rl::Policy::Load(policy_path);
+  std::unique_ptr<rl::Policy> policy = rl::Policy::Load(
+      policy_path, average ? rl::PolicyWeights::kAverage : rl::PolicyWeights::kTrained);
   rl::PolicyEnvSource env_source = rl::PolicyEnvSource::kCheckpoint;
   options.env = PolicyEnvWithFlags(arguments, *policy, policy_path, env_source);
   arguments.Finish();
@@ -83,6 +85,8 @@ const bool registered = RegisterCommand({
             "  --seed S                 spawn, obstacles, noise (default 1)\n"
             "  --particles N            SLAM particles (default 80, the Turtlebot preset)\n"
             "  --stochastic             sample actions (default: mean actions)\n"
+            "  --ema                    act with the moving average of the weights\n"
+            "                           (trained with --ema-decay)\n"
             "  --guidance frontier|none frontier (default): a planner on the SLAM map steers to\n"
             "                           the nearest unmapped space, the policy drives near\n"
             "                           obstacles; none: the policy alone (the paper's "

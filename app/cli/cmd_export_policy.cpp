@@ -10,6 +10,7 @@ namespace {
 
 int RunExportPolicy(Arguments& arguments) {
   const bool json_output = arguments.Switch("--json");
+  const bool average = arguments.Switch("--ema");
   const std::filesystem::path from =
       arguments.String("--from", "the checkpoint to export, e.g. runs/simple-rppo/checkpoint.ckpt");
   const std::filesystem::path out =
@@ -22,17 +23,25 @@ int RunExportPolicy(Arguments& arguments) {
 
   rl::Checkpoint checkpoint = rl::LoadCheckpoint(from);
   // acting and fine-tuning need the network only ("net.*"); the optimiser moments ("adam.*")
-  // are two more copies of the weights and only matter to --resume
+  // are two more copies of the weights and only matter to --resume. With --ema the moving
+  // average ("ema.net.*") becomes the policy's network.
+  const std::string prefix = average ? rl::kAverageTensorPrefix + "net." : "net.";
   std::vector<rl::NamedTensor> kept;
   int dropped = 0;
   size_t kept_values = 0;
   for (rl::NamedTensor& tensor : checkpoint.tensors) {
-    if (tensor.name.rfind("net.", 0) == 0) {
+    if (tensor.name.rfind(prefix, 0) == 0) {
+      if (average) tensor.name.erase(0, rl::kAverageTensorPrefix.size());
       kept_values += tensor.values.size();
       kept.push_back(std::move(tensor));
     } else {
       ++dropped;
     }
+  }
+  if (kept.empty() && average) {
+    throw InputError("asl export-policy: " + from.string() +
+                     " keeps no moving average of its weights (ema.net.*); train with "
+                     "--ema-decay 0.99 to keep one, or drop --ema");
   }
   if (kept.empty()) {
     throw InputError("asl export-policy: " + from.string() +
@@ -54,6 +63,7 @@ int RunExportPolicy(Arguments& arguments) {
       {"algo", rl::ToString(checkpoint.options.network.algo)},
       {"tensors_kept", checkpoint.tensors.size()},
       {"tensors_dropped", dropped},
+      {"weights", average ? "moving average" : "trained"},
       {"parameters", kept_values},
       {"bytes", std::filesystem::file_size(out)},
       {"env_steps", checkpoint.progress.env_steps},
@@ -66,9 +76,10 @@ int RunExportPolicy(Arguments& arguments) {
     PrintJson(summary);
   } else {
     std::printf(
-        "wrote %s: %zu network tensors (%zu parameters), %d optimiser tensors dropped, "
+        "wrote %s: %zu network tensors (%zu parameters%s), %d other tensors dropped, "
         "trained for %lld env steps\n",
-        out.string().c_str(), checkpoint.tensors.size(), kept_values, dropped,
+        out.string().c_str(), checkpoint.tensors.size(), kept_values,
+        average ? ", the moving average" : "", dropped,
         static_cast<long long>(checkpoint.progress.env_steps));
   }
   return 0;
@@ -76,11 +87,12 @@ int RunExportPolicy(Arguments& arguments) {
 
 const bool registered = RegisterCommand(
     {"export-policy", "write a checkpoint without its optimiser state (to ship a policy)",
-     "asl export-policy --from CKPT --out FILE [--json]\n"
+     "asl export-policy --from CKPT --out FILE [--ema] [--json]\n"
      "  Keeps the network weights, the options, the observation layout, the progress and\n"
      "  the env it was trained in (camera, reward; an older checkpoint's from its run.json);\n"
      "  drops the Adam moments (a third of the size). The result drives `asl eval`, `asl\n"
-     "  explore` and the app, and is a valid --from for `asl finetune`; it cannot be resumed.",
+     "  explore` and the app, and is a valid --from for `asl finetune`; it cannot be resumed.\n"
+     "  --ema writes the moving average of the weights (trained with --ema-decay) instead.",
      RunExportPolicy});
 
 }  // namespace

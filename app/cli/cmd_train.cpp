@@ -51,6 +51,8 @@ const char* const kTrainUsage =
     "                           (ppo.action_bound_coef; default 0: the paper's loss)\n"
     "  --lr-warmup N            the learning rate rises linearly over the first N updates\n"
     "                           (ppo.learning_rate_warmup_updates; default 0: off)\n"
+    "  --ema-decay D            also keep a moving average of the weights, decay D per update\n"
+    "                           (ppo.ema_decay, e.g. 0.99; default 0: off), for asl eval --ema\n"
     "  --frame-stack K          the last K camera frames as the network's image (default 1;\n"
     "                           finetune: the source's, or more: its first conv is inflated)\n";
 
@@ -190,6 +192,15 @@ int RunTraining(Arguments& arguments, bool finetune) {
   run.trainer.ppo.action_bound_coef = action_bound;
   run.trainer.ppo.learning_rate_warmup_updates = UpdateCountFlag(
       arguments, have_run, out, "--lr-warmup", run.trainer.ppo.learning_rate_warmup_updates);
+  const double ema_decay = arguments.Number("--ema-decay", run.trainer.ppo.ema_decay);
+  RefuseChangeOnResume(arguments, have_run, out, "--ema-decay",
+                       ema_decay != run.trainer.ppo.ema_decay,
+                       nlohmann::json(run.trainer.ppo.ema_decay).dump());
+  if (!(ema_decay >= 0 && ema_decay < 1)) {
+    throw InputError("asl " + arguments.command() + ": --ema-decay must be in [0, 1) (got " +
+                     nlohmann::json(ema_decay).dump() + "; 0.99 averages over about 100 updates)");
+  }
+  run.trainer.ppo.ema_decay = ema_decay;
   run.trainer.run_dir = out.string();
   run.trainer.resume = resume;
 

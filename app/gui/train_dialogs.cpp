@@ -255,6 +255,9 @@ TrainerSettingsDialog::TrainerSettingsDialog(const rl::TrainerOptions& options, 
       QStringLiteral("c₁, weight of the value loss"));
   row(QStringLiteral("Max gradient norm"), AddDouble("max_grad_norm", 4),
       QStringLiteral("global clip; <= 0: none"));
+  row(QStringLiteral("Moving average of the weights (decay)"), AddDouble("ema_decay", 4),
+      QStringLiteral("keep θ̄ ← d·θ̄ + (1 − d)·θ after every update in the checkpoints, for asl "
+                     "eval --ema (0.99: about the last 100 updates); 0: off"));
   row(QStringLiteral("Rollout length"), AddInt("rollout_length"),
       QStringLiteral("steps per env per update"));
   row(QStringLiteral("Minibatch size"), AddInt("minibatch_size"),
@@ -353,6 +356,7 @@ void TrainerSettingsDialog::SetOptions(const rl::TrainerOptions& options) {
   double_field("action_bound_coef")->setValue(p.action_bound_coef);
   double_field("value_coef")->setValue(p.value_coef);
   double_field("max_grad_norm")->setValue(p.max_grad_norm);
+  double_field("ema_decay")->setValue(p.ema_decay);
   int_field("rollout_length")->setValue(p.rollout_length);
   int_field("minibatch_size")->setValue(p.minibatch_size);
   sampling_->setCurrentText(QString::fromStdString(rl::ToString(p.sampling)));
@@ -389,6 +393,7 @@ rl::TrainerOptions TrainerSettingsDialog::options() const {
   p.action_bound_coef = double_field("action_bound_coef")->value();
   p.value_coef = double_field("value_coef")->value();
   p.max_grad_norm = double_field("max_grad_norm")->value();
+  p.ema_decay = double_field("ema_decay")->value();
   p.rollout_length = int_field("rollout_length")->value();
   p.minibatch_size = int_field("minibatch_size")->value();
   p.sampling = rl::ParseMinibatchSampling(sampling_->currentText().toStdString());

@@ -57,6 +57,9 @@ struct Agent::Impl {
   std::vector<bool> is_critic;  // the critic's own MLP ("net.critic.*")
   std::vector<bool> is_fresh;   // what UpdateSchedule::fresh_only trains besides the critic
   AdamState adam;
+  // the moving average of the parameters (PpoOptions::ema_decay); empty until the first update
+  // of a run that keeps one
+  std::vector<torch::Tensor> ema;
 
   void ResetOptimizer() { adam.Reset(params); }
 
@@ -99,6 +102,16 @@ struct Agent::Impl {
                   (schedule.fresh_only && !is_critic[i] && !is_fresh[i]);
     }
     return frozen;
+  }
+
+  // θ̄ ← d·θ̄ + (1 − d)·θ after an update; `start` (the parameters before it) starts the average
+  void UpdateAverage(const std::vector<torch::Tensor>& start) {
+    torch::NoGradGuard no_grad;
+    const double d = ppo.ema_decay;
+    if (ema.empty()) {
+      for (const torch::Tensor& p : start) ema.push_back(p.clone());
+    }
+    for (size_t i = 0; i < params.size(); ++i) ema[i].mul_(d).add_(params[i].detach(), 1.0 - d);
   }
 };
 
@@ -262,6 +275,7 @@ LearnerStats Agent::Update(const RolloutView& r, const UpdateSchedule& schedule,
     stats.grad_norm /= n;
   }
   if (stats.nan_restored) stats.gradient_steps = 0;
+  if (im.ppo.ema_decay > 0 && !stats.nan_restored) im.UpdateAverage(before.params);
   return stats;
 }
 
@@ -278,6 +292,9 @@ std::vector<NamedTensor> Agent::ExportTensors(bool include_optimizer) const {
       step.shape = {1};
       step.values = {static_cast<float>(im.adam.steps[i])};
       out.push_back(std::move(step));
+    }
+    for (size_t i = 0; i < im.ema.size(); ++i) {
+      out.push_back(ToNamed(kAverageTensorPrefix + im.names[i], im.ema[i]));
     }
   }
   return out;
@@ -307,7 +324,9 @@ void Agent::ImportTensors(const std::vector<NamedTensor>& tensors, const std::st
   };
   // check everything before changing anything, so a failed load leaves the agent intact
   const bool has_optimizer = by_name.count("adam.m." + im.names.front()) != 0;
+  const bool has_average = by_name.count(kAverageTensorPrefix + im.names.front()) != 0;
   std::vector<const NamedTensor*> found;
+  std::vector<const NamedTensor*> averages;
   for (size_t i = 0; i < im.params.size(); ++i) {
     found.push_back(find(im.names[i], im.params[i], true));
     if (has_optimizer) {
@@ -315,10 +334,14 @@ void Agent::ImportTensors(const std::vector<NamedTensor>& tensors, const std::st
       found.push_back(find("adam.v." + im.names[i], im.adam.v[i], true));
       found.push_back(find("adam.step." + im.names[i], torch::zeros({1}), true));
     }
+    if (has_average)
+      averages.push_back(find(kAverageTensorPrefix + im.names[i], im.params[i], true));
   }
   for (const NamedTensor& t : tensors) {
-    if (t.name.rfind("net.", 0) == 0 &&
-        std::find(im.names.begin(), im.names.end(), t.name) == im.names.end()) {
+    const bool is_average = t.name.rfind(kAverageTensorPrefix, 0) == 0;
+    const std::string name = is_average ? t.name.substr(kAverageTensorPrefix.size()) : t.name;
+    if (name.rfind("net.", 0) == 0 &&
+        std::find(im.names.begin(), im.names.end(), name) == im.names.end()) {
       throw InputError(source + ": tensor '" + t.name +
                        "' does not exist in this network (the checkpoint was written for a "
                        "different --algo or network options)");
@@ -332,6 +355,11 @@ void Agent::ImportTensors(const std::vector<NamedTensor>& tensors, const std::st
       CopyInto(im.adam.v[i], *found[next++]);
       im.adam.steps[i] = static_cast<int64_t>(found[next++]->values[0]);
     }
+  }
+  im.ema.clear();
+  for (size_t i = 0; i < averages.size(); ++i) {
+    im.ema.push_back(im.params[i].detach().clone());
+    CopyInto(im.ema[i], *averages[i]);
   }
   if (!has_optimizer) im.ResetOptimizer();
 }

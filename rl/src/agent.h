@@ -82,10 +82,12 @@ class Agent {
                       std::mt19937_64& rng,
                       const std::function<void(const GradientStepStats&)>& on_step = {});
 
-  /// "net.*" parameters and, with `include_optimizer`, "adam.*" state.
+  /// "net.*" parameters and, with `include_optimizer`, the training state: "adam.*" and, once a
+  /// run with PpoOptions::ema_decay has updated, the moving average ("ema.net.*").
   std::vector<NamedTensor> ExportTensors(bool include_optimizer) const;
 
-  /// Loads every "net.*" (and, when present, "adam.*") tensor, demanding exact names and shapes.
+  /// Loads every "net.*" (and, when present, "adam.*" and "ema.net.*") tensor, demanding exact
+  /// names and shapes. Without "ema.net.*" the moving average starts again at the next update.
   /// @throws InputError "<source>: tensor '<name>' ..." on the first mismatch.
   void ImportTensors(const std::vector<NamedTensor>& tensors, const std::string& source);
 

@@ -121,6 +121,13 @@ void Validate(const TrainerOptions& o) {
   Check(p.adam_beta2 >= 0 && p.adam_beta2 < 1, "ppo.adam_beta2", "must be in [0, 1)", p.adam_beta2);
   Check(p.adam_epsilon > 0, "ppo.adam_epsilon", "must be > 0", p.adam_epsilon);
   Check(std::isfinite(p.max_grad_norm), "ppo.max_grad_norm", "must be finite", p.max_grad_norm);
+  Check(p.ema_decay >= 0 && p.ema_decay < 1, "ppo.ema_decay", "must be in [0, 1) (0: off)",
+        p.ema_decay);
+  if (n.algo == Algo::kD3qn && p.ema_decay > 0) {
+    throw InputError(
+        "ppo.ema_decay: PPO only (d3qn keeps a target network instead); set it to 0 (asl train: "
+        "drop --ema-decay)");
+  }
   Check(n.num_actions >= 1 && n.num_actions <= 1024, "network.num_actions", "must be in [1, 1024]",
         n.num_actions);
   const D3qnOptions& d = o.d3qn;
@@ -249,7 +256,8 @@ nlohmann::json ToJson(const TrainerOptions& o) {
         {"adam_beta2", p.adam_beta2},
         {"adam_epsilon", p.adam_epsilon},
         {"max_grad_norm", p.max_grad_norm},
-        {"normalize_advantages", p.normalize_advantages}}},
+        {"normalize_advantages", p.normalize_advantages},
+        {"ema_decay", p.ema_decay}}},
       {"d3qn",
        {{"replay_capacity", d.replay_capacity},
         {"warmup_steps", d.warmup_steps},
@@ -363,6 +371,7 @@ TrainerOptions TrainerOptionsFromJson(const nlohmann::json& json, const std::str
     p.adam_epsilon = q.Number("adam_epsilon", p.adam_epsilon);
     p.max_grad_norm = q.Number("max_grad_norm", p.max_grad_norm);
     p.normalize_advantages = q.Bool("normalize_advantages", p.normalize_advantages);
+    p.ema_decay = q.Number("ema_decay", p.ema_decay);
     q.Finish();
   }
   if (top.Has("d3qn")) {

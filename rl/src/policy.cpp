@@ -24,7 +24,7 @@ struct Policy::Impl {
 Policy::Policy() : impl_(std::make_unique<Impl>()) {}
 Policy::~Policy() = default;
 
-std::unique_ptr<Policy> Policy::Load(const std::filesystem::path& path) {
+std::unique_ptr<Policy> Policy::Load(const std::filesystem::path& path, PolicyWeights which) {
   std::unique_ptr<Policy> policy(new Policy());
   Impl& im = *policy->impl_;
   im.checkpoint = LoadCheckpoint(path);
@@ -38,9 +38,21 @@ std::unique_ptr<Policy> Policy::Load(const std::filesystem::path& path) {
              .height = c.input.height,
              .width = c.input.width,
              .state_size = c.input.state_size};
+  // the average's tensors are the network's under a prefix: read without it, they load as
+  // the network itself
+  const std::string prefix =
+      which == PolicyWeights::kAverage ? kAverageTensorPrefix + "net." : "net.";
   std::vector<NamedTensor> weights;
   for (const NamedTensor& t : c.tensors) {
-    if (t.name.rfind("net.", 0) == 0) weights.push_back(t);
+    if (t.name.rfind(prefix, 0) != 0) continue;
+    weights.push_back(t);
+    if (which == PolicyWeights::kAverage) weights.back().name.erase(0, kAverageTensorPrefix.size());
+  }
+  if (which == PolicyWeights::kAverage && weights.empty()) {
+    throw InputError(
+        path.string() +
+        ": keeps no moving average of its weights (ema.net.*); train with "
+        "--ema-decay 0.99 (ppo.ema_decay) to keep one, or act with its trained weights");
   }
   if (c.options.network.algo == Algo::kD3qn) {
     im.q_agent = std::make_unique<internal::QAgent>(c.options.network, c.options.d3qn, c.input, 0);

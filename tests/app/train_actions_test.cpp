@@ -292,6 +292,19 @@ void TrainActionsTest::settingsDialogValidatesLikeTheCli() {
     QCOMPARE(third.options().transfer.critic_warmup_updates, 0);
   }
 
+  // the moving average's decay: 1 is refused with the trainer's message, 0.99 taken
+  {
+    TrainerSettingsDialog fourth(train_->trainer_options());
+    fourth.double_field("ema_decay")->setValue(1.0);
+    fourth.accept();
+    QVERIFY(fourth.result() != QDialog::Accepted);
+    QVERIFY2(fourth.error().contains("ppo.ema_decay"), qPrintable(fourth.error()));
+    fourth.double_field("ema_decay")->setValue(0.99);
+    fourth.accept();
+    QCOMPARE(fourth.result(), int(QDialog::Accepted));
+    QCOMPARE(fourth.options().ppo.ema_decay, 0.99);
+  }
+
   // a config file (as asl train --config) with an unknown key: refused with the CLI's message
   const QString config = folder_->filePath("bad.json");
   WriteText(config, R"({"ppo": {"gama": 0.9}})");

@@ -376,6 +376,48 @@ TEST(CliTest, LrWarmupIsTheRunsAndAResumeKeepsIt) {
                  HasSubstr("was started with --freeze-trunk 0; drop --freeze-trunk"), dir);
 }
 
+TEST(CliTest, EmaDecayKeepsAnAverageThatEvalAndExportPolicyActWith) {
+  const TempDir dir;
+  const Result r =
+      RunAsl({"train", "--world", kSimpleWorld.string(), "--ema-decay", "0.9", "--envs", "2",
+              "--steps", "512", "--actor-threads", "1", "--learner-threads", "1", "--out", "run"},
+             dir.path());
+  ASSERT_TRUE(r.exited);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json run = nlohmann::json::parse(asl::ReadFile(dir.path() / "run" / "run.json"));
+  EXPECT_EQ(run.at("trainer").at("ppo").at("ema_decay").get<double>(), 0.9);
+  const auto eval = [&](const std::string& policy, bool average) {
+    std::vector<std::string> args = {
+        "eval", "--policy", policy, "--world", kSimpleWorld.string(), "--episodes", "2", "--json"};
+    if (average) args.push_back("--ema");
+    const Result e = RunAsl(args, dir.path());
+    EXPECT_EQ(e.exit_code, 0) << e.err;
+    return nlohmann::json::parse(e.out);
+  };
+  const nlohmann::json averaged = eval("run/checkpoint.ckpt", true);
+  EXPECT_EQ(averaged.at("weights"), "moving average");
+  EXPECT_EQ(eval("run/checkpoint.ckpt", false).at("weights"), "trained");
+  // the exported average is a plain policy that acts as the average did
+  const Result exported = RunAsl({"export-policy", "--from", "run/checkpoint.ckpt", "--out",
+                                  "average.ckpt", "--ema", "--json"},
+                                 dir.path());
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  EXPECT_EQ(nlohmann::json::parse(exported.out).at("weights"), "moving average");
+  const nlohmann::json from_export = eval("average.ckpt", false);
+  EXPECT_EQ(from_export.at("episodes"), averaged.at("episodes"));
+
+  ExpectRejected({"train", "--out", "run", "--resume", "--ema-decay", "0.5", "--steps", "1024"},
+                 HasSubstr("was started with --ema-decay 0.9; drop --ema-decay"), dir);
+  ExpectRejected({"train", "--world", kSimpleWorld.string(), "--ema-decay", "1", "--steps", "512",
+                  "--out", "other"},
+                 HasSubstr("--ema-decay must be in [0, 1)"), dir);
+  ExpectRejected(
+      {"eval", "--policy", "average.ckpt", "--world", kSimpleWorld.string(), "--ema"},
+      AllOf(HasSubstr("average.ckpt: keeps no moving average"), HasSubstr("--ema-decay")), dir);
+  ExpectRejected({"export-policy", "--from", "average.ckpt", "--out", "again.ckpt", "--ema"},
+                 HasSubstr("keeps no moving average of its weights"), dir);
+}
+
 TEST(CliTest, ResetLogStdStartsTheActionNoiseAtItsInitialValue) {
   // the shipped policy has narrowed its action noise in training (its two-dimensional Gaussian's
   // entropy is about 0.6 nats): fine-tuned with --reset-log-std, the first update's entropy is

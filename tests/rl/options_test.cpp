@@ -26,6 +26,7 @@ TEST(OptionsTest, JsonRoundTripKeepsEveryField) {
   o.ppo.sampling = MinibatchSampling::kEpochs;
   o.ppo.gamma = 0.97;
   o.ppo.learning_rate_warmup_updates = 100;
+  o.ppo.ema_decay = 0.995;
   o.transfer.source_checkpoint = "a/b.ckpt";
   o.transfer.freeze_trunk_updates = 7;
   o.transfer.critic_warmup_updates = 30;
@@ -38,6 +39,7 @@ TEST(OptionsTest, JsonRoundTripKeepsEveryField) {
   EXPECT_EQ(back.network.algo, Algo::kConv);
   EXPECT_EQ(back.network.hidden_sizes, (std::vector<int>{64, 32, 16}));
   EXPECT_EQ(back.transfer.fresh_tensors, o.transfer.fresh_tensors);
+  EXPECT_EQ(back.ppo.ema_decay, 0.995);
 }
 
 TEST(OptionsTest, UnknownKeysAndBadNamesAreErrors) {
@@ -108,6 +110,19 @@ TEST(OptionsTest, ValidateNamesTheField) {
   y.transfer.fresh_only_updates = -1;
   EXPECT_THAT([&] { Validate(y); },
               ThrowsMessage<InputError>(HasSubstr("transfer.fresh_only_updates")));
+  // the moving average: a decay in [0, 1), PPO only
+  for (double decay : {-0.1, 1.0, 1.5}) {
+    TrainerOptions z;
+    z.ppo.ema_decay = decay;
+    EXPECT_THAT([&] { Validate(z); }, ThrowsMessage<InputError>(HasSubstr("ppo.ema_decay")))
+        << decay;
+  }
+  TrainerOptions averaged;
+  averaged.ppo.ema_decay = 0.99;
+  EXPECT_NO_THROW(Validate(averaged));
+  averaged.network.algo = Algo::kD3qn;
+  EXPECT_THAT([&] { Validate(averaged); },
+              ThrowsMessage<InputError>(HasSubstr("ppo.ema_decay: PPO only")));
   nlohmann::json w = ToJson(TrainerOptions{});
   w["transfer"]["fresh_tensors"] = "net.actor.4";
   EXPECT_THAT([&] { TrainerOptionsFromJson(w, "run.json"); },

@@ -483,6 +483,93 @@ TEST(TrainerTest, FreshOnlyTrainsTheFreshHeadAndTheCriticThenEverything) {
   EXPECT_NEAR(per_update.learning_rate[2], 0.5e-3, 1e-12);
 }
 
+// The moving average's tensors in a checkpoint, by the name of the tensor they average.
+std::map<std::string, std::vector<float>> AverageTensors(const std::filesystem::path& file) {
+  std::map<std::string, std::vector<float>> values;
+  for (const NamedTensor& t : LoadCheckpoint(file).tensors) {
+    if (t.name.rfind(kAverageTensorPrefix, 0) == 0) {
+      values[t.name.substr(kAverageTensorPrefix.size())] = t.values;
+    }
+  }
+  return values;
+}
+
+// Checks θ̄_u = d·θ̄_(u−1) + (1 − d)·θ_u on the kept checkpoints of updates first..last of the
+// run in `dir`, starting from `previous` (θ̄ before update `first`).
+void ExpectAverageOfEachUpdate(const std::filesystem::path& dir, double d, int first, int last,
+                               std::map<std::string, std::vector<float>> previous) {
+  for (int update = first; update <= last; ++update) {
+    const auto kept = dir / ("checkpoint_u" + std::to_string(update) + ".ckpt");
+    const auto weights = NetworkTensors(kept);
+    const auto average = AverageTensors(kept);
+    ASSERT_EQ(average.size(), weights.size()) << kept;
+    int lagging = 0;
+    for (const auto& [name, values] : weights) {
+      const std::vector<float>& got = average.at(name);
+      ASSERT_EQ(got.size(), values.size()) << name;
+      for (size_t i = 0; i < values.size(); ++i) {
+        const double expected = d * previous.at(name)[i] + (1.0 - d) * values[i];
+        ASSERT_NEAR(got[i], expected, 1e-6 * (1.0 + std::abs(expected)))
+            << name << "[" << i << "] in " << kept;
+      }
+      lagging += got != values;
+    }
+    EXPECT_GT(lagging, 0) << "the average lags the weights in " << kept;
+    previous = average;
+  }
+}
+
+TEST(TrainerTest, TheMovingAverageFollowsEveryUpdateAndLeavesTheRunAsItIs) {
+  const auto source_file = TrainSource("ema_source");
+  const double d = 0.75;
+  // a fine-tuning, so that the weights the average starts from are known: the source's
+  const auto fine_tune = [&](const std::string& name, double decay) {
+    TrainerOptions o = SmallRun(3);
+    o.seed = 11;
+    o.run_dir = TempDir(name).string();
+    o.keep_checkpoint_every_updates = 1;
+    o.transfer.source_checkpoint = source_file.string();
+    o.ppo.ema_decay = decay;
+    return o;
+  };
+  const TrainerOptions averaged = fine_tune("ema_on", d);
+  Trainer(averaged, Factory()).Run();
+  const std::filesystem::path dir = averaged.run_dir;
+  ExpectAverageOfEachUpdate(dir, d, 1, 3, NetworkTensors(source_file));
+
+  // training never reads it: without it the run's weights are the same, bit for bit
+  const TrainerOptions plain = fine_tune("ema_off", 0.0);
+  Trainer(plain, Factory()).Run();
+  const auto plain_file = std::filesystem::path(plain.run_dir) / Trainer::kCheckpointFile;
+  EXPECT_EQ(NetworkTensors(plain_file), NetworkTensors(dir / Trainer::kCheckpointFile));
+  EXPECT_TRUE(AverageTensors(plain_file).empty());
+
+  // a resumed run goes on from the average it saved, not from its weights
+  TrainerOptions split = fine_tune("ema_resumed", d);
+  split.total_steps = SmallRun(1).total_steps;
+  Trainer(split, Factory()).Run();
+  split.resume = true;
+  split.total_steps = SmallRun(3).total_steps;
+  Trainer(split, Factory()).Run();
+  const std::filesystem::path split_dir = split.run_dir;
+  ExpectAverageOfEachUpdate(split_dir, d, 2, 3, AverageTensors(split_dir / "checkpoint_u1.ckpt"));
+
+  // a policy acts with either; a file without an average says so
+  Observation probe;
+  probe.Resize(BrightTargetEnv(SmallTask()).observation_spec());
+  for (size_t i = 0; i < probe.image.size(); ++i) probe.image[i] = float(i % 5) / 5.0f;
+  const auto trained = Policy::Load(dir / Trainer::kCheckpointFile);
+  const auto average = Policy::Load(dir / Trainer::kCheckpointFile, PolicyWeights::kAverage);
+  EXPECT_NE(trained->Act(probe, nullptr).continuous, average->Act(probe, nullptr).continuous);
+  try {
+    Policy::Load(plain_file, PolicyWeights::kAverage);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("keeps no moving average"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("--ema-decay"));
+  }
+}
+
 TEST(TrainerTest, SourceWeightBlendsTheCopiedNetworkWithTheRunsOwnInitialisation) {
   // two fine-tunings of one source that differ only in transfer.source_weight, the trunk frozen
   // all along: each run's conv1 is w * source + (1 - w) * fresh, with the same fresh weights

@@ -28,6 +28,10 @@ struct NamedTensor {
   std::vector<float> values;   ///< product(shape) entries
 };
 
+/// The prefix of the moving average's tensors (PpoOptions::ema_decay): "ema.net.conv1.weight"
+/// is the average of "net.conv1.weight".
+inline const std::string kAverageTensorPrefix = "ema.";
+
 /// How far a run got (at the last completed update).
 struct TrainingProgress {
   int64_t updates = 0;     ///< completed PPO updates

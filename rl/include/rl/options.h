@@ -107,6 +107,14 @@ struct PpoOptions {
   double adam_epsilon = 1e-5;
   double max_grad_norm = 0.5;        ///< global gradient-norm clip; <= 0: no clipping
   bool normalize_advantages = true;  ///< zero mean, unit std over the whole rollout
+  /// Decay d of an exponential moving average of the network's weights, kept beside the trained
+  /// ones: after every update θ̄ ← d·θ̄ + (1 − d)·θ, starting from the weights the run starts
+  /// with. Checkpoints store it as "ema.net.*"; `asl eval --ema` and `asl export-policy --ema`
+  /// act with it. Training never reads it, so a run's trajectory is the same with or without
+  /// it. PPO's policy moves a little with every update and its evaluation swings from one
+  /// checkpoint to the next; the average is a policy from the recent updates taken together.
+  /// 0.99 averages over about the last 100 updates (0.1M steps of 8 × 128). In [0, 1); 0: off.
+  double ema_decay = 0.0;
 };
 
 /// The D3QN baseline (dueling double DQN, rl/d3qn_trainer.h). The defaults are sized for a

@@ -16,11 +16,19 @@
 
 namespace asl::rl {
 
+/// Which of a checkpoint's weights a Policy acts with.
+enum class PolicyWeights {
+  kTrained,  ///< the network as training left it ("net.*")
+  kAverage,  ///< the moving average of its weights ("ema.net.*", PpoOptions::ema_decay)
+};
+
 class Policy {
  public:
   /// Loads the network weights of `checkpoint` (the optimiser state is ignored).
-  /// @throws InputError naming the file, or the tensor that does not fit.
-  static std::unique_ptr<Policy> Load(const std::filesystem::path& checkpoint);
+  /// @throws InputError naming the file, or the tensor that does not fit; for kAverage also
+  /// when the file keeps no average.
+  static std::unique_ptr<Policy> Load(const std::filesystem::path& checkpoint,
+                                      PolicyWeights weights = PolicyWeights::kTrained);
   ~Policy();
   Policy(const Policy&) = delete;
   Policy& operator=(const Policy&) = delete;
