@@ -50,9 +50,9 @@
 # with a 1M-step budget, ~1 h) and transfer-reset-log-std (after transfer-static-stack: its two
 # fine-tunings with the policy's log-std reset to its initial value, ~3 h) and
 # transfer-shrink-stack (after transfer-static-stack: its two fine-tunings from the source
-# blended with a fresh initialisation, ~3 h) and transfer-static-stack-seed3 to -seed6 (after
+# blended with a fresh initialisation, ~3 h) and transfer-static-stack-seed3 to -seed7 (after
 # transfer-static-stack: its seed-1 fine-tuning and transfer-moving-stack's run from scratch,
-# both on training seed 3, 4, 5 or 6, side by side, ~4 h each) and transfer-gamma (after
+# both on training seed 3, 4, 5, 6 or 7, side by side, ~4 h each) and transfer-gamma (after
 # transfer-static-stack: its two fine-tunings with a discount of 0.995, ~3 h) and
 # transfer-fresh-head (after transfer-static-stack: its two fine-tunings with the actor's output
 # layer at a fresh initialisation, ~3 h) and transfer-lp-ft (after transfer-fresh-head: its two
@@ -505,9 +505,9 @@ for stage in "${stages[@]}"; do
       finetune_pair static-stack-source static-stack-ft-sp08 4 --source-weight 0.8
       variant_figures transfer_shrink_stack "fine-tuned from the source blended (weight 0.8) or as it is, and from scratch" \
         "static-stack-ft-sp08-4m=fine-tuned, source weight 0.8" "static-stack-ft-4m=fine-tuned, source as it is" "moving-stack-scratch-4m=from scratch" ;;
-    transfer-static-stack-seed3 | transfer-static-stack-seed4 | transfer-static-stack-seed5 | transfer-static-stack-seed6)
+    transfer-static-stack-seed3 | transfer-static-stack-seed4 | transfer-static-stack-seed5 | transfer-static-stack-seed6 | transfer-static-stack-seed7)
       # after transfer-static-stack: its seed-1 fine-tuning and transfer-moving-stack's seed-1
-      # run from scratch, both on training seed 3 (or 4, 5, 6), side by side: more draws of the pair
+      # run from scratch, both on training seed 3 (or 4, 5, 6, 7), side by side: more draws of the pair
       seed=${stage##*-seed}
       train "static-stack-ft-seed$seed-4m" finetune --from "$out/static-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed" &
       lane=$!
