@@ -557,7 +557,7 @@ for stage in "${stages[@]}"; do
         done
       done
       for y in return collision; do
-        "$figures" curves --out "$out/transfer_ema_$y.png" --title "complex.json, three frames, training seed 5, with a moving average of the weights: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+        "$figures" curves --out "$out/transfer_ema_$y.png" --title "complex.json, three frames, training seed 5, runs that keep a moving average of their weights: fine-tuned from simple.json vs from scratch, in training" --y $y --window 200 \
           "$out/static-stack-ft-ema-seed5-4m=fine-tuned from simple.json, 3 frames, seed 5" "$out/moving-stack-scratch-ema-seed5-4m=from scratch, 3 frames, seed 5"
       done ;;
     algos-complex)
