@@ -468,6 +468,9 @@ nlohmann::json ActiveSlamSession::Metrics() const {
       {"guidance", policy_ == nullptr          ? "teleop"
                    : options_.guidance.enabled ? "frontier"
                                                : "none"},
+      {"weights", policy_ == nullptr                                  ? "none"
+                  : policy_->weights() == rl::PolicyWeights::kAverage ? "moving average"
+                                                                      : "trained"},
       {"policy_share", steps_.empty() ? 1.0 : policy_share_sum / steps_.size()},
       {"shielded_steps", shielded},
       {"stop_reason", stop_reason_},

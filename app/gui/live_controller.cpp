@@ -169,6 +169,15 @@ void LiveController::CreateActions() {
   frontier_action_->setStatusTip(
       QStringLiteral("A frontier planner on the SLAM map steers and a lidar shield vetoes unsafe "
                      "arcs (off: the policy alone, as in the paper); applies to the next run"));
+  average_action_ = menu->addAction(QStringLiteral("Moving &average of the weights"));
+  average_action_->setObjectName("action_policy_average");
+  average_action_->setCheckable(true);
+  average_action_->setEnabled(false);  // until a policy that keeps an average is loaded
+  average_action_->setStatusTip(
+      QStringLiteral("The policy drives with the moving average of its weights that its "
+                     "training kept (asl train --ema-decay; as asl explore --ema); off: with its "
+                     "trained weights. Only for a policy that keeps one; applies to the next run"));
+  connect(average_action_, &QAction::toggled, this, [this] { ShowPolicy(); });
   menu->addSeparator();
   export_map_action_ = menu->addAction(QStringLiteral("Export &map…"));
   export_map_action_->setObjectName("action_export_map");
@@ -232,6 +241,7 @@ bool LiveController::SetPolicy(const QString& checkpoint) {
 
 QString LiveController::LoadPolicy(const QString& checkpoint) {
   QString env_text;
+  bool has_average = false;
   try {
     // loaded once to check it (each session loads its own: a Policy is one thread's)
     const std::filesystem::path path = checkpoint.toStdString();
@@ -239,16 +249,33 @@ QString LiveController::LoadPolicy(const QString& checkpoint) {
     rl::PolicyEnvSource source = rl::PolicyEnvSource::kCheckpoint;
     const rl::ExplorationEnvOptions env = rl::EnvOptionsForPolicy(*policy, path, &source);
     env_text = QString::fromStdString(rl::DescribePolicyEnv(source, env));
+    has_average = policy->has_average();
   } catch (const std::exception& error) {
     QString message = QString::fromUtf8(error.what());
     if (!message.contains(checkpoint)) message = checkpoint + ": " + message;
     return message;
   }
   policy_path_ = checkpoint;
-  policy_label_->setText(QStringLiteral("policy: %1").arg(QFileInfo(checkpoint).fileName()));
-  // the env it drives in: a policy whose file records none runs in a guessed one
-  policy_label_->setToolTip(QStringLiteral("%1\nruns in %2").arg(checkpoint, env_text));
+  policy_env_text_ = env_text;
+  policy_has_average_ = has_average;
+  // a policy without an average drives with its trained weights: the choice cannot stand
+  average_action_->setEnabled(has_average);
+  if (!has_average) average_action_->setChecked(false);
+  ShowPolicy();
   return {};
+}
+
+void LiveController::ShowPolicy() {
+  const bool average = average_action_->isChecked();
+  policy_label_->setText(QStringLiteral("policy: %1%2")
+                             .arg(QFileInfo(policy_path_).fileName(),
+                                  average ? QStringLiteral(" (moving average)") : QString()));
+  // the env it drives in: a policy whose file records none runs in a guessed one
+  policy_label_->setToolTip(QStringLiteral("%1\n%2 weights; runs in %3")
+                                .arg(policy_path_,
+                                     average ? QStringLiteral("the moving average of its")
+                                             : QStringLiteral("its trained"),
+                                     policy_env_text_));
 }
 
 bool LiveController::StartSession(const QString& checkpoint) {
@@ -261,7 +288,8 @@ bool LiveController::StartSession(const QString& checkpoint) {
     std::unique_ptr<rl::Policy> policy;
     if (!checkpoint.isEmpty()) {
       const std::filesystem::path path = checkpoint.toStdString();
-      policy = rl::Policy::Load(path);
+      policy = rl::Policy::Load(path, average_action_->isChecked() ? rl::PolicyWeights::kAverage
+                                                                   : rl::PolicyWeights::kTrained);
       options.env = rl::EnvOptionsForPolicy(*policy, path);  // as `asl explore`
     }
     robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());

@@ -69,6 +69,9 @@ class LiveController : public QObject {
   bool SetPolicy(const QString& checkpoint);
   /// The policy Run Active SLAM uses (empty: it asks for one).
   const QString& policy_path() const { return policy_path_; }
+  /// True when that policy's file keeps a moving average of its weights: Run ▸ Moving average
+  /// of the weights is enabled, and when checked the sessions act with the average.
+  bool policy_has_average() const { return policy_has_average_; }
   /// Stops the running session and joins its thread (a no-op when none runs).
   void StopSession();
   bool running() const { return thread_.joinable(); }
@@ -117,6 +120,8 @@ class LiveController : public QObject {
   void UpdateProgress();
   /// Checks and adopts `checkpoint`; the error message (naming the file), empty on success.
   QString LoadPolicy(const QString& checkpoint);
+  /// The status bar's policy label: the file, which of its weights drive, and its env.
+  void ShowPolicy();
 
   MainWindow* window_;
   LiveOptions options_;
@@ -132,6 +137,8 @@ class LiveController : public QObject {
   QAction* stop_action_ = nullptr;
   QAction* real_time_action_ = nullptr;
   QAction* frontier_action_ = nullptr;  ///< Run ▸ Frontier guidance (checkable)
+  /// Run ▸ Moving average of the weights (checkable; enabled when the policy keeps one)
+  QAction* average_action_ = nullptr;
   QAction* export_map_action_ = nullptr;
   QAction* export_plots_action_ = nullptr;
   std::unique_ptr<ActiveSlamWorker> worker_;
@@ -145,6 +152,8 @@ class LiveController : public QObject {
   double fps_ = 0.0;
   bool key_up_ = false, key_down_ = false, key_left_ = false, key_right_ = false;
   QString policy_path_;
+  QString policy_env_text_;  ///< the env policy_path_ drives in, as DescribePolicyEnv says
+  bool policy_has_average_ = false;
   QAction* load_checkpoint_action_ = nullptr;
   QLabel* policy_label_ = nullptr;
   QProgressBar* progress_ = nullptr;  ///< the session's simulated time against its limit

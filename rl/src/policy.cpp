@@ -18,6 +18,8 @@ struct Policy::Impl {
   std::vector<float> q;                       // Q values of the last Act (d3qn)
   std::vector<float> stacked;
   bool empty = true;
+  bool has_average = false;  // the file holds "ema.net.*" tensors
+  PolicyWeights weights = PolicyWeights::kTrained;
   float value = 0.0f;
 };
 
@@ -28,6 +30,7 @@ std::unique_ptr<Policy> Policy::Load(const std::filesystem::path& path, PolicyWe
   std::unique_ptr<Policy> policy(new Policy());
   Impl& im = *policy->impl_;
   im.checkpoint = LoadCheckpoint(path);
+  im.weights = which;
   const Checkpoint& c = im.checkpoint;
   const int k = c.options.observation.frame_stack;
   ThrowUnless(c.env_channels > 0 && c.env_channels * k == c.input.channels,
@@ -40,10 +43,11 @@ std::unique_ptr<Policy> Policy::Load(const std::filesystem::path& path, PolicyWe
              .state_size = c.input.state_size};
   // the average's tensors are the network's under a prefix: read without it, they load as
   // the network itself
-  const std::string prefix =
-      which == PolicyWeights::kAverage ? kAverageTensorPrefix + "net." : "net.";
+  const std::string average_prefix = kAverageTensorPrefix + "net.";
+  const std::string prefix = which == PolicyWeights::kAverage ? average_prefix : "net.";
   std::vector<NamedTensor> weights;
   for (const NamedTensor& t : c.tensors) {
+    if (t.name.rfind(average_prefix, 0) == 0) im.has_average = true;
     if (t.name.rfind(prefix, 0) != 0) continue;
     weights.push_back(t);
     if (which == PolicyWeights::kAverage) weights.back().name.erase(0, kAverageTensorPrefix.size());
@@ -74,6 +78,8 @@ const nlohmann::json& Policy::stored_env() const { return impl_->checkpoint.env;
 NetworkSummary Policy::network_summary() const {
   return impl_->q_agent ? impl_->q_agent->Describe() : impl_->agent->Describe();
 }
+bool Policy::has_average() const { return impl_->has_average; }
+PolicyWeights Policy::weights() const { return impl_->weights; }
 int Policy::num_discrete_actions() const {
   return impl_->q_agent ? impl_->q_agent->num_actions() : 0;
 }

@@ -160,6 +160,7 @@ TEST_P(FrontierGuidanceSeedTest, FrontierGuidanceMapsTheUnknownWorld) {
   EXPECT_LE(metrics["simulated_s"].get<double>(), 300.0);
   EXPECT_EQ(session->stop_reason().rfind("explored", 0), 0u) << session->stop_reason();
   EXPECT_EQ(metrics["guidance"], "frontier");
+  EXPECT_EQ(metrics["weights"], "trained");
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, FrontierGuidanceSeedTest, ::testing::Values(1u, 2u, 18u),

@@ -4,15 +4,19 @@
 #include <QAction>
 #include <QApplication>
 #include <QKeyEvent>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QSet>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -24,6 +28,7 @@
 #include "app/gui/view3d_panel.h"
 #include "app/gui/world_view.h"
 #include "mapping/map_io.h"
+#include "rl/checkpoint.h"
 
 #include "test_support.h"
 
@@ -44,6 +49,7 @@ class LiveSessionTest : public QObject {
   void closingTheWindowStopsAndJoinsTheWorker();
   void badCheckpointShowsErrorAndStartsNothing();
   void frontierGuidanceFollowsTheRunMenu();
+  void movingAverageFollowsTheRunMenu();
 
  private:
   /// Processes events until the newest frame reached `time_s` of simulated time.
@@ -327,6 +333,83 @@ void LiveSessionTest::frontierGuidanceFollowsTheRunMenu() {
              guided ? QString("frontier") : QString("none"));
     live_->StopSession();
   }
+  QVERIFY(live_errors_.isEmpty());
+}
+
+// A policy whose file keeps a moving average of its weights enables Run ▸ Moving average of the
+// weights, and checked, the session drives with the average. The test's average is the shipped
+// policy with its actor's output layer set to give the mean action (-0.5, 0.5) whatever it sees
+// (inside the action bounds, where a trained policy does not stay): v = 0.3 - 0.2 / 2 = 0.2 m/s,
+// omega = (pi/3) / 2 rad/s at every step; the trained weights drive otherwise.
+void LiveSessionTest::movingAverageFollowsTheRunMenu() {
+  const std::filesystem::path shipped =
+      std::filesystem::path(ASL_SOURCE_DIR) / "assets/policies/rppo_simple_to_complex.ckpt";
+  rl::Checkpoint checkpoint = rl::LoadCheckpoint(shipped);
+  std::vector<rl::NamedTensor> average;
+  int output_layer_tensors = 0;
+  for (const rl::NamedTensor& t : checkpoint.tensors) {
+    if (t.name.rfind("net.", 0) != 0) continue;
+    rl::NamedTensor& a = average.emplace_back(t);
+    a.name = rl::kAverageTensorPrefix + t.name;
+    // the actor's output layer is its only one with two outputs
+    if (t.name.rfind("net.actor.", 0) == 0 && !t.shape.empty() && t.shape[0] == 2) {
+      ++output_layer_tensors;
+      if (t.shape.size() == 1) {
+        a.values = {-0.5f, 0.5f};
+      } else {
+        std::fill(a.values.begin(), a.values.end(), 0.0f);
+      }
+    }
+  }
+  QCOMPARE(output_layer_tensors, 2);
+  checkpoint.tensors.insert(checkpoint.tensors.end(), average.begin(), average.end());
+  const QString averaged_file = folder_->filePath("averaged.ckpt");
+  rl::SaveCheckpoint(averaged_file.toStdString(), checkpoint);
+
+  auto* average_action = window_->findChild<QAction*>("action_policy_average");
+  QVERIFY(average_action != nullptr);
+  QVERIFY(!average_action->isEnabled());  // the shipped policy keeps none
+  QVERIFY(live_->SetPolicy(averaged_file));
+  QVERIFY(live_->policy_has_average());
+  QVERIFY(average_action->isEnabled());
+  window_->findChild<QAction*>("action_frontier_guidance")->setChecked(false);
+  auto* label = window_->findChild<QLabel*>("policy_label");
+  QVERIFY(label != nullptr);
+  for (const bool averaged : {true, false}) {
+    average_action->setChecked(averaged);
+    QCOMPARE(label->text().contains("(moving average)"), averaged);
+    QVERIFY(live_->StartSession(live_->policy_path()));
+    QVERIFY(WaitForSimTime(3.0));
+    const QString name = averaged ? "averaged" : "trained";
+    const nlohmann::json metrics = ExportMetrics(name);
+    QCOMPARE(QString::fromStdString(metrics.value("weights", std::string())),
+             averaged ? QString("moving average") : QString("trained"));
+    live_->StopSession();
+    // velocities.csv: time_s,v_mps,omega_radps,...; printed to 6 significant digits
+    std::ifstream csv(std::filesystem::path(folder_->filePath(name).toStdString()) /
+                      "velocities.csv");
+    std::string line;
+    std::getline(csv, line);
+    int steps = 0, on_the_arc = 0;
+    while (std::getline(csv, line)) {
+      double time_s = 0.0, v = 0.0, omega = 0.0;
+      QCOMPARE(std::sscanf(line.c_str(), "%lf,%lf,%lf", &time_s, &v, &omega), 3);
+      ++steps;
+      if (std::abs(v - 0.2) < 1e-4 && std::abs(omega - std::numbers::pi / 6) < 1e-4) ++on_the_arc;
+    }
+    QVERIFY2(steps >= 15, qPrintable(QString("%1 steps").arg(steps)));
+    if (averaged) {
+      QCOMPARE(on_the_arc, steps);
+    } else {
+      QVERIFY2(on_the_arc < steps / 2, qPrintable(QString("%1 of %2").arg(on_the_arc).arg(steps)));
+    }
+  }
+  // a policy without an average turns the choice off
+  average_action->setChecked(true);
+  QVERIFY(live_->SetPolicy(QString::fromStdString(shipped.string())));
+  QVERIFY(!average_action->isEnabled());
+  QVERIFY(!average_action->isChecked());
+  QVERIFY(!label->text().contains("(moving average)"));
   QVERIFY(live_errors_.isEmpty());
 }
 

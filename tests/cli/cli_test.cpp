@@ -405,6 +405,16 @@ TEST(CliTest, EmaDecayKeepsAnAverageThatEvalAndExportPolicyActWith) {
   EXPECT_EQ(nlohmann::json::parse(exported.out).at("weights"), "moving average");
   const nlohmann::json from_export = eval("average.ckpt", false);
   EXPECT_EQ(from_export.at("episodes"), averaged.at("episodes"));
+  // explore's metrics say which weights drove
+  for (const bool average : {true, false}) {
+    std::vector<std::string> args = {"explore", "--world", kSimpleWorld.string(), "--seconds", "1"};
+    args.insert(args.end(), {"--policy", "run/checkpoint.ckpt", "--out", "explored", "--json"});
+    if (average) args.push_back("--ema");
+    const Result explored = RunAsl(args, dir.path());
+    ASSERT_EQ(explored.exit_code, 0) << explored.err;
+    EXPECT_EQ(nlohmann::json::parse(explored.out).at("weights"),
+              average ? "moving average" : "trained");
+  }
 
   ExpectRejected({"train", "--out", "run", "--resume", "--ema-decay", "0.5", "--steps", "1024"},
                  HasSubstr("was started with --ema-decay 0.9; drop --ema-decay"), dir);

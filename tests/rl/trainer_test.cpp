@@ -561,6 +561,9 @@ TEST(TrainerTest, TheMovingAverageFollowsEveryUpdateAndLeavesTheRunAsItIs) {
   const auto trained = Policy::Load(dir / Trainer::kCheckpointFile);
   const auto average = Policy::Load(dir / Trainer::kCheckpointFile, PolicyWeights::kAverage);
   EXPECT_NE(trained->Act(probe, nullptr).continuous, average->Act(probe, nullptr).continuous);
+  EXPECT_TRUE(trained->has_average());
+  EXPECT_TRUE(average->has_average());
+  EXPECT_FALSE(Policy::Load(plain_file)->has_average());
   try {
     Policy::Load(plain_file, PolicyWeights::kAverage);
     FAIL() << "expected an InputError";

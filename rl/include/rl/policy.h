@@ -40,6 +40,11 @@ class Policy {
   /// The env its checkpoint carries (Checkpoint::env, an exported policy's); null when none.
   const nlohmann::json& stored_env() const;
   NetworkSummary network_summary() const;
+  /// True when the file keeps a moving average of its weights, which PolicyWeights::kAverage
+  /// loads (a run trained with PpoOptions::ema_decay > 0), whichever weights this one acts with.
+  bool has_average() const;
+  /// The weights this one acts with (as loaded).
+  PolicyWeights weights() const;
 
   /// Forgets the frame stack; call at the start of every episode.
   void Reset();
