@@ -98,16 +98,17 @@ rl::ExplorationEnvOptions PolicyEnvWithFlags(Arguments& arguments, const rl::Pol
                                              const std::filesystem::path& policy_path,
                                              rl::PolicyEnvSource& source) {
   rl::ExplorationEnvOptions options = rl::EnvOptionsForPolicy(policy, policy_path, &source);
+  // the note names the env before the flags (what the policy gets unless the flags say
+  // otherwise); printed once they are read, so that a malformed flag's error comes alone
+  const std::string guessed = rl::DescribePolicyEnv(source, options);
+  ReadEnvFlags(arguments, options);
   if (source == rl::PolicyEnvSource::kObservationLayout) {
-    // the env before the flags: what the policy gets unless the flags say otherwise
     std::fprintf(stderr,
                  "asl %s: note: %s runs in %s; if it was trained in another (a wider camera, "
                  "other rewards), give that env's flags (e.g. --camera-fov 87) or put its run's "
                  "run.json beside it\n",
-                 arguments.command().c_str(), policy_path.string().c_str(),
-                 rl::DescribePolicyEnv(source, options).c_str());
+                 arguments.command().c_str(), policy_path.string().c_str(), guessed.c_str());
   }
-  ReadEnvFlags(arguments, options);
   return options;
 }
 

@@ -482,6 +482,10 @@ TEST(CliTest, APolicyWithoutAnEnvRecordSaysWhereItsEnvCameFrom) {
                              HasSubstr("records no env of its own"),
                              HasSubstr("RGB-D 80x60 with state, camera 57x43 degrees"),
                              HasSubstr("--camera-fov 87")));
+  // a malformed env flag's error comes alone
+  ExpectRejected(
+      {"eval", "--policy", shipped, "--world", kSimpleWorld.string(), "--camera-fov", "wide"},
+      AllOf(HasSubstr("--camera-fov must be H or HxV"), testing::Not(HasSubstr("note:"))), dir);
   const Result explored = RunAsl({"explore", "--policy", shipped, "--world", kSimpleWorld.string(),
                                   "--seconds", "2", "--out", "explored", "--json"},
                                  dir.path());
