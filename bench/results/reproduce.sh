@@ -58,8 +58,9 @@
 # layer at a fresh initialisation, ~3 h) and transfer-lp-ft (after transfer-fresh-head: its two
 # fine-tunings with that fresh layer trained alone with the critic for the first 100 updates,
 # ~3 h) and transfer-ema (after transfer-static-stack: transfer-static-stack-seed5's pair, each
-# run keeping a moving average of its weights, evaluated with it and without, ~5 h) are run
-# only when named.
+# run keeping a moving average of its weights, evaluated with it and without, ~5 h) and
+# transfer-ema-seed6, transfer-ema-seed7 (the same on training seed 6 or 7) are run only when
+# named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -541,24 +542,26 @@ for stage in "${stages[@]}"; do
       finetune_pair static-stack-source static-stack-ft-lpft 4 --fresh net.actor.4 --fresh-only 100
       variant_figures transfer_lp_ft "fine-tuned as LP-FT, with the fresh output layer trained alone first or not, and from scratch" \
         "static-stack-ft-lpft-4m=fine-tuned, LP-FT" "static-stack-ft-fresh-head-4m=fine-tuned, fresh output layer" "moving-stack-scratch-4m=from scratch" ;;
-    transfer-ema)
-      # after transfer-static-stack: transfer-static-stack-seed5's pair, each run also keeping a
-      # moving average of its weights (--ema-decay 0.99: about the last 100 updates), side by
-      # side; every kept checkpoint evaluated twice with the average (RUN_checkpoint_u*) and
-      # twice with its trained weights (RUN-trained_checkpoint_u*)
-      train static-stack-ft-ema-seed5-4m finetune --from "$out/static-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 --ema-decay 0.99 "${pair_flags[@]}" --seed 5 &
+    transfer-ema | transfer-ema-seed6 | transfer-ema-seed7)
+      # after transfer-static-stack: transfer-static-stack-seed5's pair (or -seed6's, -seed7's),
+      # each run also keeping a moving average of its weights (--ema-decay 0.99: about the last
+      # 100 updates), side by side; every kept checkpoint evaluated twice with the average
+      # (RUN_checkpoint_u*) and twice with its trained weights (RUN-trained_checkpoint_u*)
+      seed=5 figure=transfer_ema
+      if [[ $stage == *-seed* ]]; then seed=${stage##*-seed} figure=transfer_ema_seed${stage##*-seed}; fi
+      train "static-stack-ft-ema-seed$seed-4m" finetune --from "$out/static-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 --ema-decay 0.99 "${pair_flags[@]}" --seed "$seed" &
       lane=$!
-      train moving-stack-scratch-ema-seed5-4m train --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 4000000 --ema-decay 0.99 "${pair_flags[@]}" --seed 5
+      train "moving-stack-scratch-ema-seed$seed-4m" train --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 4000000 --ema-decay 0.99 "${pair_flags[@]}" --seed "$seed"
       wait $lane
-      for run in static-stack-ft-ema-seed5-4m moving-stack-scratch-ema-seed5-4m; do
+      for run in "static-stack-ft-ema-seed$seed-4m" "moving-stack-scratch-ema-seed$seed-4m"; do
         for ckpt in "$out/$run"/checkpoint_u*.ckpt; do
           evaluate_twice "$ckpt" "$worlds/complex.json" "${run}_$(basename "$ckpt" .ckpt)" --ema
           evaluate_twice "$ckpt" "$worlds/complex.json" "${run}-trained_$(basename "$ckpt" .ckpt)"
         done
       done
       for y in return collision; do
-        "$figures" curves --out "$out/transfer_ema_$y.png" --title "complex.json, three frames, training seed 5, runs that keep a moving average of their weights: fine-tuned from simple.json vs from scratch, in training" --y $y --window 200 \
-          "$out/static-stack-ft-ema-seed5-4m=fine-tuned from simple.json, 3 frames, seed 5" "$out/moving-stack-scratch-ema-seed5-4m=from scratch, 3 frames, seed 5"
+        "$figures" curves --out "$out/${figure}_$y.png" --title "complex.json, three frames, training seed $seed, runs that keep a moving average of their weights: fine-tuned from simple.json vs from scratch, in training" --y $y --window 200 \
+          "$out/static-stack-ft-ema-seed$seed-4m=fine-tuned from simple.json, 3 frames, seed $seed" "$out/moving-stack-scratch-ema-seed$seed-4m=from scratch, 3 frames, seed $seed"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
