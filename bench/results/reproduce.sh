@@ -560,7 +560,7 @@ for stage in "${stages[@]}"; do
         done
       done
       for y in return collision; do
-        "$figures" curves --out "$out/${figure}_$y.png" --title "complex.json, three frames, training seed $seed, runs that keep a moving average of their weights: fine-tuned from simple.json vs from scratch, in training" --y $y --window 200 \
+        "$figures" curves --out "$out/${figure}_$y.png" --title "complex.json, three frames, training seed $seed, runs keeping a moving average of their weights, in training" --y $y --window 200 \
           "$out/static-stack-ft-ema-seed$seed-4m=fine-tuned from simple.json, 3 frames, seed $seed" "$out/moving-stack-scratch-ema-seed$seed-4m=from scratch, 3 frames, seed $seed"
       done ;;
     algos-complex)
