@@ -149,7 +149,7 @@ int RunEval(Arguments& arguments) {
                {"env", rl::EnvOptionsToJson(env_options)},  // what the policy saw and earned
                {"env_source", rl::ToString(env_source)},
                {"stochastic", stochastic},
-               {"weights", average ? "moving average" : "trained"},
+               {"weights", rl::ToString(policy->weights())},
                {"episodes", per_episode},
                {"episode_count", results.size()},
                {"collision_rate", collision_rate},

@@ -4,6 +4,7 @@
 #include "app/cli/cli.h"
 #include "rl/checkpoint.h"
 #include "rl/exploration_run.h"
+#include "rl/policy.h"
 
 namespace asl::cli {
 namespace {
@@ -63,7 +64,8 @@ int RunExportPolicy(Arguments& arguments) {
       {"algo", rl::ToString(checkpoint.options.network.algo)},
       {"tensors_kept", checkpoint.tensors.size()},
       {"tensors_dropped", dropped},
-      {"weights", average ? "moving average" : "trained"},
+      {"weights",
+       rl::ToString(average ? rl::PolicyWeights::kAverage : rl::PolicyWeights::kTrained)},
       {"parameters", kept_values},
       {"bytes", std::filesystem::file_size(out)},
       {"env_steps", checkpoint.progress.env_steps},

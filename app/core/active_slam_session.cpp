@@ -468,9 +468,7 @@ nlohmann::json ActiveSlamSession::Metrics() const {
       {"guidance", policy_ == nullptr          ? "teleop"
                    : options_.guidance.enabled ? "frontier"
                                                : "none"},
-      {"weights", policy_ == nullptr                                  ? "none"
-                  : policy_->weights() == rl::PolicyWeights::kAverage ? "moving average"
-                                                                      : "trained"},
+      {"weights", policy_ == nullptr ? "none" : rl::ToString(policy_->weights())},
       {"policy_share", steps_.empty() ? 1.0 : policy_share_sum / steps_.size()},
       {"shielded_steps", shielded},
       {"stop_reason", stop_reason_},

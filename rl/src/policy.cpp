@@ -23,6 +23,16 @@ struct Policy::Impl {
   float value = 0.0f;
 };
 
+const char* ToString(PolicyWeights weights) {
+  switch (weights) {
+    case PolicyWeights::kTrained:
+      return "trained";
+    case PolicyWeights::kAverage:
+      return "moving average";
+  }
+  return "?";
+}
+
 Policy::Policy() : impl_(std::make_unique<Impl>()) {}
 Policy::~Policy() = default;
 

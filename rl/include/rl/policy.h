@@ -22,6 +22,10 @@ enum class PolicyWeights {
   kAverage,  ///< the moving average of its weights ("ema.net.*", PpoOptions::ema_decay)
 };
 
+/// "trained" or "moving average", as the JSON of `asl eval`, `explore` and `export-policy`
+/// names them.
+const char* ToString(PolicyWeights weights);
+
 class Policy {
  public:
   /// Loads the network weights of `checkpoint` (the optimiser state is ignored).
