@@ -257,12 +257,16 @@ QString LiveController::LoadPolicy(const QString& checkpoint) {
   }
   policy_path_ = checkpoint;
   policy_env_text_ = env_text;
-  policy_has_average_ = has_average;
   // a policy without an average drives with its trained weights: the choice cannot stand
   average_action_->setEnabled(has_average);
   if (!has_average) average_action_->setChecked(false);
   ShowPolicy();
   return {};
+}
+
+bool LiveController::policy_has_average() const {
+  // the action is enabled exactly for a policy that keeps an average (LoadPolicy)
+  return average_action_->isEnabled();
 }
 
 void LiveController::ShowPolicy() {

@@ -71,7 +71,7 @@ class LiveController : public QObject {
   const QString& policy_path() const { return policy_path_; }
   /// True when that policy's file keeps a moving average of its weights: Run ▸ Moving average
   /// of the weights is enabled, and when checked the sessions act with the average.
-  bool policy_has_average() const { return policy_has_average_; }
+  bool policy_has_average() const;
   /// Stops the running session and joins its thread (a no-op when none runs).
   void StopSession();
   bool running() const { return thread_.joinable(); }
@@ -153,7 +153,6 @@ class LiveController : public QObject {
   bool key_up_ = false, key_down_ = false, key_left_ = false, key_right_ = false;
   QString policy_path_;
   QString policy_env_text_;  ///< the env policy_path_ drives in, as DescribePolicyEnv says
-  bool policy_has_average_ = false;
   QAction* load_checkpoint_action_ = nullptr;
   QLabel* policy_label_ = nullptr;
   QProgressBar* progress_ = nullptr;  ///< the session's simulated time against its limit
