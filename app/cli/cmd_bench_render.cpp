@@ -14,6 +14,7 @@
 #include <time.h>
 
 #include "app/cli/cli.h"
+#include "rl/exploration_env.h"
 #include "sim/camera.h"
 #include "sim/lidar.h"
 #include "sim/render_scene.h"
@@ -140,6 +141,21 @@ int RunBenchRenderCommand(asl::cli::Arguments& args) {
     env_camera.Capture(scene, simulator.robot_pose_3d());
   });
 
+  // the same step observing 16 range sectors too (ExplorationEnvOptions::range_sectors): a
+  // scan of 4 beams per sector besides the frame
+  simulator.Reset(uint64_t(seed));
+  asl::sim::Lidar sector_lidar(
+      world, robot,
+      asl::sim::LidarOptions{.num_beams = 16 * asl::rl::kBeamsPerRangeSector,
+                             .max_range_m = 2.0,
+                             .seed = uint64_t(seed)});
+  const Timing env_step_sectors = Measure(int(frames), int(repeats), [&](int) {
+    step();
+    scene.SetObstaclePoses(simulator.obstacle_poses());
+    env_camera.Capture(scene, simulator.robot_pose_3d());
+    sector_lidar.Scan(simulator.robot_pose(), simulator.obstacle_poses(), simulator.time_s(), scan);
+  });
+
   const double env_steps_per_s = 1e6 / env_step.cpu_us;
   const bool pass = camera_80.cpu_us <= 60.0 && camera_320.cpu_us <= 600.0 &&
                     lidar_360.cpu_us <= 1000.0 && env_steps_per_s >= 3000.0;
@@ -161,6 +177,8 @@ int RunBenchRenderCommand(asl::cli::Arguments& args) {
          {"physics_step_us", physics.cpu_us},
          {"env_step_us", env_step.cpu_us},
          {"env_steps_per_s", env_steps_per_s},
+         {"env_step_16_sectors_us", env_step_sectors.cpu_us},
+         {"env_step_16_sectors_over_env_step", env_step_sectors.cpu_us / env_step.cpu_us},
          {"camera_80x60_over_physics", camera_80.cpu_us / physics.cpu_us},
          {"wall",
           {{"camera_80x60_us", camera_80.wall_us},
@@ -184,6 +202,7 @@ int RunBenchRenderCommand(asl::cli::Arguments& args) {
     row("fake laser from 640x480", fake_laser, "");
     row("physics step (planar 0.2s)", physics, "baseline");
     row("env step (+80x60 frame)", env_step, "");
+    row("env step + 16 range sectors", env_step_sectors, "");
     std::printf("  env steps per second        %9.0f           target >= 3000\n", env_steps_per_s);
     std::printf("  80x60 frame = %.2f physics steps; targets %s\n",
                 camera_80.cpu_us / physics.cpu_us, pass ? "met" : "NOT met");
@@ -200,7 +219,8 @@ const bool registered = asl::cli::RegisterCommand({
         "  (default 400, assets/worlds/simple.json), then times on this thread: the Kinect at\n"
         "  80x60, 320x240 and 640x480, the 360-beam lidar and the fake laser over the recorded\n"
         "  states, the physics step alone (the baseline) and a full environment step (physics\n"
-        "  + obstacle update + one 80x60 frame). Figures are thread CPU time per call (one\n"
+        "  + obstacle update + one 80x60 frame), and that step with 16 lidar range sectors\n"
+        "  (a 64-beam scan) besides. Figures are thread CPU time per call (one\n"
         "  core, unaffected by other processes' scheduling); wall-clock figures are in 'wall'.",
     .run = RunBenchRenderCommand,
 });

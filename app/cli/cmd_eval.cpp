@@ -48,9 +48,11 @@ int RunEval(Arguments& arguments) {
   const sim::RobotModel robot = sim::LoadRobotModel(sim::DefaultTurtlebotUrdf());
   rl::ExplorationEnv env(world, robot, env_options);
   if (!(env.observation_spec() == policy->env_spec())) {
-    throw InputError("asl eval: " + policy_path.string() +
-                     " expects other observations than this environment gives (check --depth, "
-                     "--state and --camera against how it was trained)");
+    throw InputError("asl eval: " + policy_path.string() + " expects " +
+                     rl::ToString(policy->env_spec()) + ", this environment gives " +
+                     rl::ToString(env.observation_spec()) +
+                     " (check --depth, --state, --range-sectors and --camera against how it was "
+                     "trained)");
   }
 
   rl::EvaluationOptions evaluation;

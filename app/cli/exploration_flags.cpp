@@ -11,6 +11,9 @@ const char* const kEnvFlagsUsage =
     "  --drive planar|wheeled   drive model (default planar: fast; wheeled: btMultiBody)\n"
     "  --depth                  RGB-D observations (4 channels) instead of RGB\n"
     "  --state                  add the last (v, omega) to the observation\n"
+    "  --range-sectors N        add the lidar's nearest range in each of N sectors around the\n"
+    "                           robot to the observation (beyond the paper; e.g. 16)\n"
+    "  --range-max M            those ranges are scaled by and clipped to M m (default 2)\n"
     "  --camera WxH             policy camera resolution (default 80x60)\n"
     "  --camera-fov H[xV]       camera field of view in degrees, horizontal [x vertical]\n"
     "                           (default the Kinect's 57x43; H alone keeps V)\n"
@@ -34,6 +37,16 @@ void ReadEnvFlags(Arguments& arguments, rl::ExplorationEnvOptions& options) {
   }
   if (arguments.Switch("--depth")) options.use_depth = true;
   if (arguments.Switch("--state")) options.include_state = true;
+  const long long sectors = arguments.Integer("--range-sectors", options.range_sectors);
+  if (sectors < 0 || sectors > rl::kMaxRangeSectors) {
+    throw InputError("asl " + arguments.command() + ": --range-sectors must be in [0, " +
+                     std::to_string(rl::kMaxRangeSectors) + "] (0: none; e.g. 16)");
+  }
+  options.range_sectors = static_cast<int>(sectors);
+  options.range_max_m = arguments.Number("--range-max", options.range_max_m);
+  if (!(options.range_max_m >= 0.5 && options.range_max_m <= 12.0)) {
+    throw InputError("asl " + arguments.command() + ": --range-max must be in [0.5, 12] m");
+  }
   if (const auto camera = arguments.Optional("--camera")) {
     int width = 0, height = 0;
     char separator = 0;

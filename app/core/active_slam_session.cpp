@@ -102,11 +102,9 @@ ActiveSlamSession::ActiveSlamSession(const sim::WorldSpec& world, const sim::Rob
   options_.slam.seed = options_.seed + 2;
   env_ = std::make_unique<rl::ExplorationEnv>(world, robot, options_.env);
   if (policy_ != nullptr && !(policy_->env_spec() == env_->observation_spec())) {
-    const rl::ObservationSpec want = policy_->env_spec();
-    throw InputError("the policy expects " + std::to_string(want.channels) + "x" +
-                     std::to_string(want.height) + "x" + std::to_string(want.width) +
-                     " images with " + std::to_string(want.state_size) +
-                     " state values; set the camera, depth and state options to match how it "
+    throw InputError("the policy expects " + rl::ToString(policy_->env_spec()) +
+                     ", the environment gives " + rl::ToString(env_->observation_spec()) +
+                     "; set the camera, depth, state and range-sector options to match how it "
                      "was trained");
   }
   lidar_ = std::make_unique<sim::Lidar>(world, robot, options_.lidar);

@@ -76,8 +76,12 @@ TrainSetup TrainSetup::Load(QSettings& settings) {
   setup.use_depth = settings.value("use_depth", setup.use_depth).toBool();
   setup.include_state = settings.value("include_state", setup.include_state).toBool();
   setup.camera_fov_deg = settings.value("camera_fov_deg", setup.camera_fov_deg).toDouble();
+  setup.range_sectors = settings.value("range_sectors", setup.range_sectors).toInt();
   setup.run_folder = settings.value("run_folder", setup.run_folder).toString();
   settings.endGroup();
+  if (setup.range_sectors < 0 || setup.range_sectors > rl::kMaxRangeSectors) {
+    setup.range_sectors = TrainSetup{}.range_sectors;
+  }
   if (!AvailableAlgorithms().contains(setup.algo)) setup.algo = TrainSetup{}.algo;
   if (setup.total_steps <= 0) setup.total_steps = TrainSetup{}.total_steps;
   if (!(setup.camera_fov_deg >= rl::kMinCameraFovDeg &&
@@ -96,6 +100,7 @@ void TrainSetup::Save(QSettings& settings) const {
   settings.setValue("use_depth", use_depth);
   settings.setValue("include_state", include_state);
   settings.setValue("camera_fov_deg", camera_fov_deg);
+  settings.setValue("range_sectors", range_sectors);
   settings.setValue("run_folder", run_folder);
   settings.endGroup();
 }
@@ -158,6 +163,15 @@ TrainDialog::TrainDialog(const TrainSetup& setup, const QString& current_world, 
       QStringLiteral("The camera's horizontal field of view: 57° is the Kinect's; a wider view "
                      "sees obstacles coming from the side (the vertical stays 43°)"));
   form->addRow(QStringLiteral("&Camera field of view"), camera_fov_);
+  range_sectors_ = new QSpinBox;
+  range_sectors_->setObjectName("range_sectors");
+  range_sectors_->setRange(0, rl::kMaxRangeSectors);
+  range_sectors_->setSpecialValueText(QStringLiteral("none (the camera only)"));
+  range_sectors_->setToolTip(
+      QStringLiteral("Beyond the paper: the lidar's nearest range in each of this many sectors "
+                     "around the robot joins the state vector, so the policy also senses what "
+                     "is beside and behind it (e.g. 16)"));
+  form->addRow(QStringLiteral("&Lidar sectors"), range_sectors_);
   run_folder_ = new QLineEdit;
   run_folder_->setObjectName("run_folder");
   run_folder_->setPlaceholderText(QStringLiteral("e.g. runs/simple-rppo"));
@@ -183,6 +197,7 @@ void TrainDialog::SetSetup(const TrainSetup& setup) {
   observation_->setCurrentIndex(setup.use_depth ? 1 : 0);
   state_->setChecked(setup.include_state);
   camera_fov_->setValue(setup.camera_fov_deg);
+  range_sectors_->setValue(setup.range_sectors);
   run_folder_->setText(setup.run_folder);
 }
 
@@ -195,6 +210,7 @@ TrainSetup TrainDialog::setup() const {
   setup.use_depth = observation_->currentIndex() == 1;
   setup.include_state = state_->isChecked();
   setup.camera_fov_deg = camera_fov_->value();
+  setup.range_sectors = range_sectors_->value();
   setup.run_folder = run_folder_->text().trimmed();
   return setup;
 }

@@ -33,6 +33,7 @@ struct TrainSetup {
   bool use_depth = false;        ///< RGB-D instead of RGB
   bool include_state = false;    ///< the state vector (last v, ω)
   double camera_fov_deg = 57.0;  ///< the camera's horizontal field of view (°; Kinect v1: 57)
+  int range_sectors = 0;         ///< the lidar's range sectors in the state (0: none)
   QString run_folder;            ///< where run.json, the checkpoint and the CSVs go
 
   /// The last values, from `settings` (defaults where missing).
@@ -72,6 +73,7 @@ class TrainDialog : public QDialog {
   QComboBox* observation_ = nullptr;
   QCheckBox* state_ = nullptr;
   QDoubleSpinBox* camera_fov_ = nullptr;
+  QSpinBox* range_sectors_ = nullptr;
   QLineEdit* run_folder_ = nullptr;
   QLabel* error_ = nullptr;
 };

@@ -14,11 +14,8 @@ EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOption
   const ObservationSpec expected = policy.env_spec();
   ThrowUnless(spec.channels == expected.channels && spec.height == expected.height &&
                   spec.width == expected.width && spec.state_size >= expected.state_size,
-              "evaluation: the env gives " + std::to_string(spec.channels) + "x" +
-                  std::to_string(spec.height) + "x" + std::to_string(spec.width) + " images and " +
-                  std::to_string(spec.state_size) + " state values, the policy was trained on " +
-                  std::to_string(expected.channels) + "x" + std::to_string(expected.height) + "x" +
-                  std::to_string(expected.width) + " and " + std::to_string(expected.state_size) +
+              "evaluation: the env gives " + ToString(spec) + ", the policy was trained on " +
+                  ToString(expected) +
                   " (use the observation options the policy was trained with)");
   std::mt19937_64 rng(options.seed);
   Observation obs;

@@ -54,6 +54,13 @@ ExplorationEnvOptions Validated(ExplorationEnvOptions options) {
       !(options.reward.new_ground_cell_m > 0.0)) {
     fail("new_ground_reward must be finite and new_ground_cell_m > 0");
   }
+  if (options.range_sectors < 0 || options.range_sectors > kMaxRangeSectors) {
+    fail("range_sectors must be in [0, " + std::to_string(kMaxRangeSectors) +
+         "] (0: no ranges in the state; e.g. 16)");
+  }
+  if (!(options.range_max_m >= 0.5 && options.range_max_m <= 12.0)) {
+    fail("range_max_m must be in [0.5, 12] m (the lidar's reach; e.g. 2)");
+  }
   // α is the control period, so that Σ α·v is the distance driven
   options.reward.alpha = options.simulator.control_period_s;
   return options;
@@ -69,6 +76,23 @@ ExplorationEnv::ExplorationEnv(const sim::WorldSpec& world, const sim::RobotMode
   simulator_ = std::make_unique<sim::Simulator>(world, robot, options_.simulator);
   scene_ = std::make_unique<sim::RenderScene>(world);
   camera_ = std::make_unique<sim::KinectCamera>(robot, options_.camera);
+  if (options_.range_sectors > 0) {
+    // beams evenly around the circle, kBeamsPerRangeSector of them centred in each sector,
+    // sector 0 centred straight ahead
+    sim::LidarOptions lidar;
+    lidar.num_beams = options_.range_sectors * kBeamsPerRangeSector;
+    lidar.fov_rad = 2.0 * M_PI;
+    const double sector_rad = 2.0 * M_PI / options_.range_sectors;
+    const double beam_rad = 2.0 * M_PI / lidar.num_beams;
+    lidar.angle_min_rad = -0.5 * sector_rad + 0.5 * beam_rad;
+    lidar.max_range_m = options_.range_max_m;
+    lidar.seed = options_.camera.seed ^ 0x5851f42d4c957f2dULL;
+    lidar_ = std::make_unique<sim::Lidar>(world, robot, lidar);
+  }
+}
+
+int StateSize(const ExplorationEnvOptions& options) {
+  return (options.include_state ? 2 : 0) + std::max(options.range_sectors, 0);
 }
 
 ExplorationEnv::~ExplorationEnv() = default;
@@ -79,7 +103,7 @@ ObservationSpec ExplorationEnv::observation_spec() const {
   return {.channels = options_.use_depth ? 4 : 3,
           .height = options_.camera.height,
           .width = options_.camera.width,
-          .state_size = options_.include_state ? 2 : 0};
+          .state_size = StateSize(options_)};
 }
 
 int ExplorationEnv::num_discrete_actions() const {
@@ -101,6 +125,7 @@ sim::VelocityCommand ExplorationEnv::CommandFor(const Action& action) const {
 void ExplorationEnv::Reset(uint64_t seed, Observation& obs) {
   simulator_->Reset(seed);
   camera_->Reseed(seed ^ 0x9e3779b97f4a7c15ULL);
+  if (lidar_) lidar_->Reseed(seed ^ 0xd1b54a32d192ed03ULL);
   spin_detector_.Reset();
   const sim::Pose2 pose = simulator_->robot_pose();
   spin_detector_.Update(0.0, pose.x, pose.y, pose.theta);
@@ -204,6 +229,22 @@ void ExplorationEnv::Observe(const sim::VelocityCommand& last_command, Observati
         std::clamp((last_command.v_mps - options_.v_center_mps) / v_range, -1.0, 1.0));
     obs.state[1] =
         static_cast<float>(std::clamp(last_command.omega_radps / omega_range, -1.0, 1.0));
+  }
+  if (lidar_) {
+    lidar_->Scan(simulator_->robot_pose(), simulator_->obstacle_poses(), simulator_->time_s(),
+                 scan_);
+    // nearest per sector over its beams; no return (+inf) reads the range's end (1), too close
+    // (-inf, nearer than the lidar's 0.15 m minimum) reads 0
+    const float inverse_range = 1.0f / static_cast<float>(options_.range_max_m);
+    float* sectors = obs.state.data() + (options_.include_state ? 2 : 0);
+    for (int i = 0; i < options_.range_sectors; ++i) {
+      float nearest = 1.0f;
+      for (int j = 0; j < kBeamsPerRangeSector; ++j) {
+        const float range = scan_.ranges_m[static_cast<size_t>(i * kBeamsPerRangeSector + j)];
+        nearest = std::min(nearest, std::isnan(range) ? 1.0f : range * inverse_range);
+      }
+      sectors[i] = std::clamp(nearest, 0.0f, 1.0f);
+    }
   }
 }
 

@@ -33,6 +33,8 @@ nlohmann::json EnvOptionsToJson(const ExplorationEnvOptions& options) {
       {"color_noise_stddev", options.camera.color_noise_stddev},
       {"use_depth", options.use_depth},
       {"include_state", options.include_state},
+      {"range_sectors", options.range_sectors},
+      {"range_max_m", options.range_max_m},
       {"max_steps", options.max_steps},
       {"collision_reward", options.reward.collision_reward},
       {"spin_reward", options.reward.spin_reward},
@@ -72,6 +74,9 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
       object.Number("color_noise_stddev", options.camera.color_noise_stddev);
   options.use_depth = object.Bool("use_depth", options.use_depth);
   options.include_state = object.Bool("include_state", options.include_state);
+  // run folders written before the lidar's ranges could join the state had none
+  options.range_sectors = static_cast<int>(object.Integer("range_sectors", options.range_sectors));
+  options.range_max_m = object.Number("range_max_m", options.range_max_m);
   options.max_steps = static_cast<int>(object.Integer("max_steps", options.max_steps));
   options.reward.collision_reward =
       object.Number("collision_reward", options.reward.collision_reward);
@@ -105,6 +110,13 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
     }
   }
   if (options.max_steps < 1) object.Fail("max_steps", "must be >= 1");
+  if (options.range_sectors < 0 || options.range_sectors > kMaxRangeSectors) {
+    object.Fail("range_sectors", "must be in [0, " + std::to_string(kMaxRangeSectors) +
+                                     "] (0: no lidar ranges in the state)");
+  }
+  if (!(options.range_max_m >= 0.5 && options.range_max_m <= 12.0)) {
+    object.Fail("range_max_m", "must be in [0.5, 12] m (default 2)");
+  }
   if (!(options.reward.collision_reward <= 0.0)) {
     object.Fail("collision_reward", "must be <= 0 (a penalty; the paper's is -10)");
   }
@@ -182,8 +194,9 @@ std::string DescribePolicyEnv(PolicyEnvSource source, const ExplorationEnvOption
   std::ostringstream text;
   text << "the default env with the observations it expects ("
        << (options.use_depth ? "RGB-D" : "RGB") << ' ' << options.camera.width << 'x'
-       << options.camera.height << (options.include_state ? " with state" : "") << ", camera "
-       << options.camera.horizontal_fov_deg << 'x' << options.camera.vertical_fov_deg
+       << options.camera.height << (options.include_state ? " with state" : "");
+  if (options.range_sectors > 0) text << " and " << options.range_sectors << " lidar sectors";
+  text << ", camera " << options.camera.horizontal_fov_deg << 'x' << options.camera.vertical_fov_deg
        << " degrees): the file records no env of its own and has no run.json beside it";
   return text.str();
 }
@@ -202,11 +215,19 @@ ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,
   if (source) *source = PolicyEnvSource::kObservationLayout;
   ExplorationEnvOptions options;
   const ObservationSpec spec = policy.env_spec();
-  options.use_depth = spec.channels == 4;
-  options.include_state = spec.state_size > 0;
-  options.camera.width = spec.width;
-  options.camera.height = spec.height;
+  ApplyObservationLayout(spec.channels, spec.height, spec.width, spec.state_size, options);
   return options;
+}
+
+void ApplyObservationLayout(int channels, int height, int width, int state_size,
+                            ExplorationEnvOptions& options) {
+  options.use_depth = channels == 4;
+  options.camera.width = width;
+  options.camera.height = height;
+  if (StateSize(options) == state_size) return;  // the options already give this state
+  // otherwise the layout's own guess: (v, ω) first, any further values the lidar's sectors
+  options.include_state = state_size > 0;
+  options.range_sectors = std::max(state_size - 2, 0);
 }
 
 void PrepareFineTune(const std::filesystem::path& source_checkpoint, ExplorationRun& run) {
@@ -217,10 +238,8 @@ void PrepareFineTune(const std::filesystem::path& source_checkpoint, Exploration
           StoredEnvOptions(source_checkpoint, source.env)) {
     run.env = *stored;
   }
-  run.env.use_depth = source.env_channels == 4;
-  run.env.include_state = source.input.state_size > 0;
-  run.env.camera.width = source.input.width;
-  run.env.camera.height = source.input.height;
+  ApplyObservationLayout(source.env_channels, source.input.height, source.input.width,
+                         source.input.state_size, run.env);
   run.trainer.transfer.source_checkpoint = source_checkpoint.string();
 }
 

@@ -513,6 +513,57 @@ TEST(CliTest, APolicyWithoutAnEnvRecordSaysWhereItsEnvCameFrom) {
   EXPECT_THAT(beside.err, testing::Not(HasSubstr("records no env")));
 }
 
+TEST(CliTest, RangeSectorsAreTheRunsAndTravelWithItsPolicy) {
+  const TempDir dir;
+  const std::vector<std::string> small = {"--envs",          "2", "--steps",           "256",
+                                          "--actor-threads", "1", "--learner-threads", "1"};
+  std::vector<std::string> train = {
+      "train", "--world", kSimpleWorld.string(), "--state", "--range-sectors", "16", "--out",
+      "run",   "--json"};
+  train.insert(train.end(), small.begin(), small.end());
+  const Result r = RunAsl(train, dir.path());
+  ASSERT_TRUE(r.exited);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json run = nlohmann::json::parse(asl::ReadFile(dir.path() / "run" / "run.json"));
+  EXPECT_EQ(run.at("env").at("range_sectors").get<int>(), 16);
+  EXPECT_EQ(run.at("env").at("range_max_m").get<double>(), 2.0);
+  ExpectRejected({"train", "--out", "run", "--resume", "--range-sectors", "8", "--steps", "512"},
+                 HasSubstr("the environment flags differ"), dir);
+  // a fine-tuning senses as its source did: every tensor copies, the heads' first layers too
+  std::vector<std::string> finetune = {
+      "finetune", "--from", "run/checkpoint.ckpt", "--world", kSimpleWorld.string(), "--out",
+      "ft",       "--json"};
+  finetune.insert(finetune.end(), small.begin(), small.end());
+  const Result ft = RunAsl(finetune, dir.path());
+  ASSERT_TRUE(ft.exited);
+  ASSERT_EQ(ft.exit_code, 0) << ft.err;
+  const nlohmann::json ft_run =
+      nlohmann::json::parse(asl::ReadFile(dir.path() / "ft" / "run.json"));
+  EXPECT_EQ(ft_run.at("env").at("range_sectors").get<int>(), 16);
+  EXPECT_EQ(ft_run.at("env").at("include_state").get<bool>(), true);
+  EXPECT_EQ(nlohmann::json::parse(ft.out).at("transfer_skipped").get<int>(), 0);
+  // eval runs it with its sectors; without them the policy would miss 16 of its inputs
+  const Result evaluated = RunAsl({"eval", "--policy", "run/checkpoint.ckpt", "--world",
+                                   kSimpleWorld.string(), "--episodes", "1", "--json"},
+                                  dir.path());
+  ASSERT_TRUE(evaluated.exited);
+  ASSERT_EQ(evaluated.exit_code, 0) << evaluated.err;
+  EXPECT_EQ(nlohmann::json::parse(evaluated.out).at("env").at("range_sectors").get<int>(), 16);
+  ExpectRejected({"eval", "--policy", "run/checkpoint.ckpt", "--world", kSimpleWorld.string(),
+                  "--episodes", "1", "--range-sectors", "0"},
+                 HasSubstr("expects 3x60x80 images and 18 state values, this environment "
+                           "gives 3x60x80 images and 2 state values"),
+                 dir);
+  for (const char* sectors : {"-1", "73", "many"}) {
+    ExpectRejected({"train", "--world", kSimpleWorld.string(), "--steps", "1000", "--out", "bad",
+                    "--range-sectors", sectors},
+                   HasSubstr("--range-sectors"), dir);
+  }
+  ExpectRejected({"train", "--world", kSimpleWorld.string(), "--steps", "1000", "--out", "bad",
+                  "--range-max", "0.1"},
+                 HasSubstr("--range-max must be in [0.5, 12] m"), dir);
+}
+
 TEST(CliTest, FreshKeepsTheNamedModulesAtTheirInitialisation) {
   const TempDir dir;
   const std::string policy =

@@ -167,6 +167,76 @@ TEST_F(ExplorationEnvTest, TheCameraSeesAsWideAsItsFieldOfView) {
   }
 }
 
+TEST_F(ExplorationEnvTest, RangeSectorsReadTheNearestSurfaceAllAroundTheRobot) {
+  // 8 sectors of 45°, 4 beams each (5.6° and 16.9° either side of a sector's centre), after
+  // (v, ω). The walls' inner faces are 4.95 m away along the axes; a 0.3 m pillar stands 1.5 m
+  // behind the robot (its face 1.35 m away).
+  sim::WorldSpec world = EmptyRoom({0, 0, 0});
+  sim::Obstacle pillar;
+  pillar.shape.box_size_m = {0.3, 0.3, 1.0};
+  pillar.pose = {-1.5, 0.0, 0.0};
+  world.obstacles.push_back(pillar);
+  ExplorationEnvOptions options;
+  options.include_state = true;
+  options.range_sectors = 8;
+  options.range_max_m = 12.0;
+  ExplorationEnv env(world, robot_, options);
+  ASSERT_EQ(env.observation_spec().state_size, 2 + 8);
+  Observation obs;
+  obs.Resize(env.observation_spec());
+  env.Reset(1, obs);
+  const float* sectors = obs.state.data() + 2;
+  // ahead (0), left (2), right (6): the wall, nearest on the beam 5.6° off the axis
+  const double axis_m = 4.95 / std::cos(5.625 * M_PI / 180.0);
+  for (int i : {0, 2, 6}) EXPECT_NEAR(sectors[i] * 12.0, axis_m, 0.04) << "sector " << i;
+  // behind (4): the pillar's face, 1.35 m on the centre beams (its half-width 0.15 m is
+  // 1.35·tan(6.3°): the beams at ±5.6° hit it)
+  EXPECT_NEAR(sectors[4] * 12.0, 1.35 / std::cos(5.625 * M_PI / 180.0), 0.04);
+  // the diagonals (1, 3, 5, 7): nearest on the beam 16.9° off the diagonal, 28.1° off an axis
+  const double diagonal_m = 4.95 / std::cos(28.125 * M_PI / 180.0);
+  for (int i : {1, 3, 5, 7}) EXPECT_NEAR(sectors[i] * 12.0, diagonal_m, 0.04) << "sector " << i;
+
+  // scaled by a shorter range: the walls are beyond it (1), the pillar is not
+  options.range_max_m = 2.0;
+  ExplorationEnv short_env(world, robot_, options);
+  short_env.Reset(1, obs);
+  for (int i : {0, 1, 2, 3, 5, 6, 7}) EXPECT_EQ(sectors[i], 1.0f) << "sector " << i;
+  EXPECT_NEAR(sectors[4] * 2.0, 1.35 / std::cos(5.625 * M_PI / 180.0), 0.04);
+}
+
+TEST_F(ExplorationEnvTest, RangeSectorsFollowAMovingObstacle) {
+  // the pillar of the collision test above walks at 0.3 m/s towards the robot's left side:
+  // after 2 s (10 steps) the left sector reads it 0.6 m nearer, no state but the sectors
+  sim::WorldSpec world = EmptyRoom({0, 0, 0});
+  sim::Obstacle pillar;
+  pillar.shape.box_size_m = {0.3, 0.3, 1.0};
+  pillar.motion = sim::Motion{.waypoints_m = {{0.2, 1.5}, {0.2, -1.5}}, .speed_mps = 0.3};
+  world.obstacles.push_back(pillar);
+  ExplorationEnvOptions options;
+  options.simulator.randomize_obstacle_phases = false;
+  options.range_sectors = 8;
+  ExplorationEnv env(world, robot_, options);
+  ASSERT_EQ(env.observation_spec().state_size, 8);
+  Observation obs;
+  obs.Resize(env.observation_spec());
+  env.Reset(1, obs);
+  const float before = obs.state[2];
+  Action slowest;
+  slowest.continuous = {-1.0f, 0.0f};
+  for (int step = 0; step < 10; ++step) ASSERT_FALSE(env.Step(slowest, obs).collision);
+  EXPECT_NEAR((before - obs.state[2]) * options.range_max_m, 0.6, 0.04);
+  EXPECT_EQ(obs.state[6], 1.0f);  // nothing within 2 m on the right
+}
+
+TEST_F(ExplorationEnvTest, RangeSectorsOutOfRangeAreRefused) {
+  ExplorationEnvOptions options;
+  options.range_sectors = kMaxRangeSectors + 1;
+  EXPECT_THROW(ExplorationEnv(EmptyRoom({0, 0, 0}), robot_, options), InputError);
+  options.range_sectors = 16;
+  options.range_max_m = 0.2;
+  EXPECT_THROW(ExplorationEnv(EmptyRoom({0, 0, 0}), robot_, options), InputError);
+}
+
 TEST_F(ExplorationEnvTest, CirclingIsPenalisedAndTheTimeLimitTruncates) {
   ExplorationEnv env(EmptyRoom({0, 0, 0}), robot_, {});
   Observation obs;

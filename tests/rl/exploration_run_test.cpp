@@ -57,6 +57,8 @@ ExplorationRun NonDefaultRun() {
   run.env.camera.color_noise_stddev = 3.5;
   run.env.use_depth = true;
   run.env.include_state = true;
+  run.env.range_sectors = 12;
+  run.env.range_max_m = 3.5;
   run.env.max_steps = 321;
   run.env.reward.collision_reward = -7.0;
   run.env.reward.spin_reward = -0.25;
@@ -83,6 +85,8 @@ TEST(ExplorationRunTest, RunJsonRoundTripsEverythingAResumeNeeds) {
   EXPECT_DOUBLE_EQ(loaded.env.camera.horizontal_fov_deg, 87.0);
   EXPECT_TRUE(loaded.env.use_depth);
   EXPECT_EQ(loaded.env.max_steps, 321);
+  EXPECT_EQ(loaded.env.range_sectors, 12);
+  EXPECT_DOUBLE_EQ(loaded.env.range_max_m, 3.5);
   EXPECT_DOUBLE_EQ(loaded.env.simulator.odometry_noise.rotation_per_rad, 0.07);
   EXPECT_DOUBLE_EQ(loaded.env.reward.spin.window_s, 30.0);
   EXPECT_DOUBLE_EQ(loaded.env.reward.spin.max_extent_m, 4.0);
@@ -122,6 +126,54 @@ TEST(ExplorationRunTest, ARunJsonWithoutTheFieldOfViewKeysHasTheKinectsView) {
   const ExplorationRun loaded = LoadExplorationRun(dir);
   EXPECT_DOUBLE_EQ(loaded.env.camera.horizontal_fov_deg, 57.0);
   EXPECT_DOUBLE_EQ(loaded.env.camera.vertical_fov_deg, 43.0);
+}
+
+TEST(ExplorationRunTest, ARunJsonWithoutTheRangeKeysHasNoRangesInTheState) {
+  // run folders written before the lidar's ranges could join the state had none
+  const std::filesystem::path dir = FreshDir("old_state");
+  nlohmann::json json = DefaultRunJson();
+  json["env"]["include_state"] = true;
+  for (const char* key : {"range_sectors", "range_max_m"}) {
+    ASSERT_EQ(json["env"].erase(key), 1u) << key;
+  }
+  WriteFileAtomically(dir / ExplorationRun::kFileName, json.dump());
+  const ExplorationRun loaded = LoadExplorationRun(dir);
+  EXPECT_EQ(loaded.env.range_sectors, 0);
+  EXPECT_EQ(StateSize(loaded.env), 2);
+}
+
+TEST(ExplorationRunTest, RangeSectorsOutOfRangeAreAnErrorNamingTheKey) {
+  nlohmann::json json = DefaultRunJson();
+  json["env"]["range_sectors"] = 73;
+  std::string message = LoadError(json, "bad_sectors");
+  EXPECT_NE(message.find("range_sectors"), std::string::npos) << message;
+  EXPECT_NE(message.find("[0, 72]"), std::string::npos) << message;
+  json = DefaultRunJson();
+  json["env"]["range_max_m"] = 0.1;
+  message = LoadError(json, "bad_range_max");
+  EXPECT_NE(message.find("range_max_m"), std::string::npos) << message;
+}
+
+TEST(ExplorationRunTest, AnObservationLayoutKeepsAStateTheOptionsGiveAndElseGuessesIt) {
+  ExplorationEnvOptions sectors_only;
+  sectors_only.range_sectors = 16;
+  ApplyObservationLayout(3, 60, 80, 16, sectors_only);  // the options' own state: kept
+  EXPECT_FALSE(sectors_only.include_state);
+  EXPECT_EQ(sectors_only.range_sectors, 16);
+  EXPECT_FALSE(sectors_only.use_depth);
+
+  ExplorationEnvOptions guessed;  // no state in the options, 18 values in the layout
+  ApplyObservationLayout(4, 48, 64, 18, guessed);
+  EXPECT_TRUE(guessed.use_depth);
+  EXPECT_EQ(guessed.camera.width, 64);
+  EXPECT_EQ(guessed.camera.height, 48);
+  EXPECT_TRUE(guessed.include_state);
+  EXPECT_EQ(guessed.range_sectors, 16);
+  EXPECT_EQ(StateSize(guessed), 18);
+
+  ApplyObservationLayout(3, 60, 80, 0, guessed);  // a network without a state input
+  EXPECT_FALSE(guessed.include_state);
+  EXPECT_EQ(guessed.range_sectors, 0);
 }
 
 TEST(ExplorationRunTest, AFieldOfViewOutOfRangeIsAnErrorNamingTheKey) {

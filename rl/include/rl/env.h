@@ -46,6 +46,13 @@ struct ObservationSpec {
   bool operator==(const ObservationSpec&) const = default;
 };
 
+/// "CxHxW images and S state values", for errors about mismatched observations.
+inline std::string ToString(const ObservationSpec& spec) {
+  return std::to_string(spec.channels) + "x" + std::to_string(spec.height) + "x" +
+         std::to_string(spec.width) + " images and " + std::to_string(spec.state_size) +
+         " state values";
+}
+
 /// One observation. Values should be normalised (images in [0, 1], state roughly in [-1, 1]).
 struct Observation {
   /// Channel-major image: value of channel c, row y, column x at `image[(c·height + y)·width + x]`,

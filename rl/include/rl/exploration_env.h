@@ -7,6 +7,7 @@
 #include "rl/exploration_reward.h"
 #include "rl/ground_coverage.h"
 #include "sim/camera.h"
+#include "sim/lidar.h"
 #include "sim/robot_model.h"
 #include "sim/simulator.h"
 #include "sim/world_spec.h"
@@ -25,7 +26,14 @@ struct ExplorationEnvOptions {
   sim::KinectOptions camera;
   bool use_depth = false;      ///< RGB-D (4 channels; depth / max_depth_m, invalid = 0) or RGB (3)
   bool include_state = false;  ///< a state vector (last v, ω), each scaled to [-1, 1]
-  int max_steps = 500;         ///< MAX_T: an episode is truncated after this many steps
+  /// Beyond the paper's camera-only observation: the robot's lidar (`laser_link`, a level
+  /// scan at its height) split into this many equal sectors around the robot, each giving its
+  /// nearest range / range_max_m in [0, 1] (nothing within range_max_m: 1), appended to the
+  /// state vector after (v, ω). Sector i is centred on bearing i·360°/N counter-clockwise from
+  /// straight ahead (0: ahead, N/4: left, N/2: behind). 0: none, the paper's observation.
+  int range_sectors = 0;
+  double range_max_m = 2.0;  ///< ranges are scaled by and clipped to this (m)
+  int max_steps = 500;       ///< MAX_T: an episode is truncated after this many steps
   /// Training ends an episode on a collision (terminated). Active SLAM keeps going instead:
   /// the robot stays where it stopped and the policy may turn away (the step still pays r_c).
   bool end_episode_on_collision = true;
@@ -39,6 +47,14 @@ struct ExplorationEnvOptions {
   /// v ∈ {0.1, 0.3, 0.5} m/s × ω ∈ {-π/3, -π/6, 0, π/6, π/3} rad/s.
   std::vector<sim::VelocityCommand> discrete_actions;
 };
+
+/// The range sectors' bounds (ExplorationEnvOptions::range_sectors; up to one per 5°).
+inline constexpr int kMaxRangeSectors = 72;
+/// Lidar beams per range sector: a sector reads the nearest of them.
+inline constexpr int kBeamsPerRangeSector = 4;
+
+/// The length of the state vector these options give: 2 with include_state, plus the sectors.
+int StateSize(const ExplorationEnvOptions& options);
 
 /// Counters over the env's lifetime (diagnostics; thread-compatible like the env).
 struct ExplorationEnvCounters {
@@ -87,6 +103,8 @@ class ExplorationEnv final : public Env {
   std::unique_ptr<sim::Simulator> simulator_;
   std::unique_ptr<sim::RenderScene> scene_;
   std::unique_ptr<sim::KinectCamera> camera_;
+  std::unique_ptr<sim::Lidar> lidar_;  ///< only with range_sectors > 0
+  sim::LaserScan scan_;                ///< the last scan, reused
   const sim::RgbdImage* last_image_ = nullptr;
   SpinDetector spin_detector_;
   GroundCoverage ground_;  ///< this episode's squares, for reward.new_ground_reward

@@ -69,6 +69,13 @@ ExplorationEnvOptions EnvOptionsForPolicy(const Policy& policy,
                                           const std::filesystem::path& checkpoint,
                                           PolicyEnvSource* source = nullptr);
 
+/// Sets the observation options of `options` to a network input's layout: depth from
+/// `channels` (4: RGB-D), the camera's size, and a state of `state_size` values. A state the
+/// options already give is kept as it is; otherwise (v, ω) come first (include_state for any
+/// state) and the lidar's range sectors are the rest.
+void ApplyObservationLayout(int channels, int height, int width, int state_size,
+                            ExplorationEnvOptions& options);
+
 /// Makes `run` a fine-tuning of `source_checkpoint` (transfer learning, as `asl finetune` and
 /// Run ▸ Fine-tune do it): the source's network and observation options, its env as it was
 /// trained (the checkpoint's own record, or for an older file the run.json beside it), the env's
