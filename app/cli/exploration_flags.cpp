@@ -14,6 +14,7 @@ const char* const kEnvFlagsUsage =
     "  --range-sectors N        add the lidar's nearest range in each of N sectors around the\n"
     "                           robot to the observation (beyond the paper; e.g. 16)\n"
     "  --range-max M            those ranges are scaled by and clipped to M m (default 2)\n"
+    "  --range-history K        those sectors of the last K scans, newest first (default 1)\n"
     "  --camera WxH             policy camera resolution (default 80x60)\n"
     "  --camera-fov H[xV]       camera field of view in degrees, horizontal [x vertical]\n"
     "                           (default the Kinect's 57x43; H alone keeps V)\n"
@@ -47,6 +48,12 @@ void ReadEnvFlags(Arguments& arguments, rl::ExplorationEnvOptions& options) {
   if (!(options.range_max_m >= 0.5 && options.range_max_m <= 12.0)) {
     throw InputError("asl " + arguments.command() + ": --range-max must be in [0.5, 12] m");
   }
+  const long long history = arguments.Integer("--range-history", options.range_history);
+  if (history < 1 || history > rl::kMaxRangeHistory) {
+    throw InputError("asl " + arguments.command() + ": --range-history must be in [1, " +
+                     std::to_string(rl::kMaxRangeHistory) + "] scans");
+  }
+  options.range_history = static_cast<int>(history);
   if (const auto camera = arguments.Optional("--camera")) {
     int width = 0, height = 0;
     char separator = 0;

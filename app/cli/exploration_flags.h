@@ -15,10 +15,9 @@
 namespace asl::cli {
 
 /// Reads --drive planar|wheeled, --depth, --state, --range-sectors N, --range-max M,
-/// --camera WxH, --camera-fov H[xV],
-/// --max-steps, --spin-window, --spin-extent, --spin-reward, --collision-reward and
-/// --new-ground-reward into `options` (each flag only when given, so defaults or a stored run's
-/// values stay otherwise).
+/// --range-history K, --camera WxH, --camera-fov H[xV], --max-steps, --spin-window,
+/// --spin-extent, --spin-reward, --collision-reward and --new-ground-reward into `options`
+/// (each flag only when given, so defaults or a stored run's values stay otherwise).
 void ReadEnvFlags(Arguments& arguments, rl::ExplorationEnvOptions& options);
 
 /// The usage text of ReadEnvFlags.

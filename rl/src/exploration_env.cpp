@@ -61,6 +61,10 @@ ExplorationEnvOptions Validated(ExplorationEnvOptions options) {
   if (!(options.range_max_m >= 0.5 && options.range_max_m <= 12.0)) {
     fail("range_max_m must be in [0.5, 12] m (the lidar's reach; e.g. 2)");
   }
+  if (options.range_history < 1 || options.range_history > kMaxRangeHistory) {
+    fail("range_history must be in [1, " + std::to_string(kMaxRangeHistory) +
+         "] scans (1: the last one only)");
+  }
   // α is the control period, so that Σ α·v is the distance driven
   options.reward.alpha = options.simulator.control_period_s;
   return options;
@@ -88,11 +92,15 @@ ExplorationEnv::ExplorationEnv(const sim::WorldSpec& world, const sim::RobotMode
     lidar.max_range_m = options_.range_max_m;
     lidar.seed = options_.camera.seed ^ 0x5851f42d4c957f2dULL;
     lidar_ = std::make_unique<sim::Lidar>(world, robot, lidar);
+    sector_history_.assign(
+        static_cast<size_t>(options_.range_sectors) * static_cast<size_t>(options_.range_history),
+        1.0f);
   }
 }
 
 int StateSize(const ExplorationEnvOptions& options) {
-  return (options.include_state ? 2 : 0) + std::max(options.range_sectors, 0);
+  return (options.include_state ? 2 : 0) +
+         std::max(options.range_sectors, 0) * std::max(options.range_history, 1);
 }
 
 ExplorationEnv::~ExplorationEnv() = default;
@@ -126,6 +134,7 @@ void ExplorationEnv::Reset(uint64_t seed, Observation& obs) {
   simulator_->Reset(seed);
   camera_->Reseed(seed ^ 0x9e3779b97f4a7c15ULL);
   if (lidar_) lidar_->Reseed(seed ^ 0xd1b54a32d192ed03ULL);
+  fill_history_ = true;
   spin_detector_.Reset();
   const sim::Pose2 pose = simulator_->robot_pose();
   spin_detector_.Update(0.0, pose.x, pose.y, pose.theta);
@@ -236,15 +245,26 @@ void ExplorationEnv::Observe(const sim::VelocityCommand& last_command, Observati
     // nearest per sector over its beams; no return (+inf) reads the range's end (1), too close
     // (-inf, nearer than the lidar's 0.15 m minimum) reads 0
     const float inverse_range = 1.0f / static_cast<float>(options_.range_max_m);
-    float* sectors = obs.state.data() + (options_.include_state ? 2 : 0);
-    for (int i = 0; i < options_.range_sectors; ++i) {
+    const size_t sectors = static_cast<size_t>(options_.range_sectors);
+    // the older scans move one slot back; the newest goes first
+    std::copy_backward(sector_history_.begin(), sector_history_.end() - sectors,
+                       sector_history_.end());
+    for (size_t i = 0; i < sectors; ++i) {
       float nearest = 1.0f;
-      for (int j = 0; j < kBeamsPerRangeSector; ++j) {
-        const float range = scan_.ranges_m[static_cast<size_t>(i * kBeamsPerRangeSector + j)];
+      for (size_t j = 0; j < kBeamsPerRangeSector; ++j) {
+        const float range = scan_.ranges_m[i * kBeamsPerRangeSector + j];
         nearest = std::min(nearest, std::isnan(range) ? 1.0f : range * inverse_range);
       }
-      sectors[i] = std::clamp(nearest, 0.0f, 1.0f);
+      sector_history_[i] = std::clamp(nearest, 0.0f, 1.0f);
     }
+    if (fill_history_) {
+      for (size_t slot = sectors; slot < sector_history_.size(); slot += sectors) {
+        std::copy_n(sector_history_.begin(), sectors, sector_history_.begin() + slot);
+      }
+      fill_history_ = false;
+    }
+    std::copy(sector_history_.begin(), sector_history_.end(),
+              obs.state.begin() + (options_.include_state ? 2 : 0));
   }
 }
 

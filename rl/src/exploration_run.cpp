@@ -35,6 +35,7 @@ nlohmann::json EnvOptionsToJson(const ExplorationEnvOptions& options) {
       {"include_state", options.include_state},
       {"range_sectors", options.range_sectors},
       {"range_max_m", options.range_max_m},
+      {"range_history", options.range_history},
       {"max_steps", options.max_steps},
       {"collision_reward", options.reward.collision_reward},
       {"spin_reward", options.reward.spin_reward},
@@ -77,6 +78,7 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
   // run folders written before the lidar's ranges could join the state had none
   options.range_sectors = static_cast<int>(object.Integer("range_sectors", options.range_sectors));
   options.range_max_m = object.Number("range_max_m", options.range_max_m);
+  options.range_history = static_cast<int>(object.Integer("range_history", options.range_history));
   options.max_steps = static_cast<int>(object.Integer("max_steps", options.max_steps));
   options.reward.collision_reward =
       object.Number("collision_reward", options.reward.collision_reward);
@@ -116,6 +118,10 @@ ExplorationEnvOptions EnvOptionsFromJson(const nlohmann::json& json, const std::
   }
   if (!(options.range_max_m >= 0.5 && options.range_max_m <= 12.0)) {
     object.Fail("range_max_m", "must be in [0.5, 12] m (default 2)");
+  }
+  if (options.range_history < 1 || options.range_history > kMaxRangeHistory) {
+    object.Fail("range_history", "must be in [1, " + std::to_string(kMaxRangeHistory) +
+                                     "] scans (default 1: the last one only)");
   }
   if (!(options.reward.collision_reward <= 0.0)) {
     object.Fail("collision_reward", "must be <= 0 (a penalty; the paper's is -10)");
@@ -195,7 +201,10 @@ std::string DescribePolicyEnv(PolicyEnvSource source, const ExplorationEnvOption
   text << "the default env with the observations it expects ("
        << (options.use_depth ? "RGB-D" : "RGB") << ' ' << options.camera.width << 'x'
        << options.camera.height << (options.include_state ? " with state" : "");
-  if (options.range_sectors > 0) text << " and " << options.range_sectors << " lidar sectors";
+  if (options.range_sectors > 0) {
+    text << " and " << options.range_sectors << " lidar sectors";
+    if (options.range_history > 1) text << " of " << options.range_history << " scans";
+  }
   text << ", camera " << options.camera.horizontal_fov_deg << 'x' << options.camera.vertical_fov_deg
        << " degrees): the file records no env of its own and has no run.json beside it";
   return text.str();
@@ -228,6 +237,7 @@ void ApplyObservationLayout(int channels, int height, int width, int state_size,
   // otherwise the layout's own guess: (v, ω) first, any further values the lidar's sectors
   options.include_state = state_size > 0;
   options.range_sectors = std::max(state_size - 2, 0);
+  options.range_history = 1;
 }
 
 void PrepareFineTune(const std::filesystem::path& source_checkpoint, ExplorationRun& run) {

@@ -562,6 +562,9 @@ TEST(CliTest, RangeSectorsAreTheRunsAndTravelWithItsPolicy) {
   ExpectRejected({"train", "--world", kSimpleWorld.string(), "--steps", "1000", "--out", "bad",
                   "--range-max", "0.1"},
                  HasSubstr("--range-max must be in [0.5, 12] m"), dir);
+  ExpectRejected({"train", "--world", kSimpleWorld.string(), "--steps", "1000", "--out", "bad",
+                  "--range-sectors", "16", "--range-history", "9"},
+                 HasSubstr("--range-history must be in [1, 8] scans"), dir);
 }
 
 TEST(CliTest, FreshKeepsTheNamedModulesAtTheirInitialisation) {

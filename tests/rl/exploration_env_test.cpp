@@ -206,7 +206,8 @@ TEST_F(ExplorationEnvTest, RangeSectorsReadTheNearestSurfaceAllAroundTheRobot) {
 
 TEST_F(ExplorationEnvTest, RangeSectorsFollowAMovingObstacle) {
   // the pillar of the collision test above walks at 0.3 m/s towards the robot's left side:
-  // after 2 s (10 steps) the left sector reads it 0.6 m nearer, no state but the sectors
+  // after 2 s (10 steps) the left sector reads it 0.6 m nearer; no state but the sectors, of
+  // the last two scans (newest first)
   sim::WorldSpec world = EmptyRoom({0, 0, 0});
   sim::Obstacle pillar;
   pillar.shape.box_size_m = {0.3, 0.3, 1.0};
@@ -215,17 +216,31 @@ TEST_F(ExplorationEnvTest, RangeSectorsFollowAMovingObstacle) {
   ExplorationEnvOptions options;
   options.simulator.randomize_obstacle_phases = false;
   options.range_sectors = 8;
+  options.range_history = 2;
   ExplorationEnv env(world, robot_, options);
-  ASSERT_EQ(env.observation_spec().state_size, 8);
+  ASSERT_EQ(env.observation_spec().state_size, 8 * 2);
   Observation obs;
   obs.Resize(env.observation_spec());
   env.Reset(1, obs);
   const float before = obs.state[2];
+  // a new episode: the older slot holds the first scan too
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(obs.state[8 + i], obs.state[i]) << "sector " << i;
   Action slowest;
   slowest.continuous = {-1.0f, 0.0f};
-  for (int step = 0; step < 10; ++step) ASSERT_FALSE(env.Step(slowest, obs).collision);
+  for (int step = 0; step < 10; ++step) {
+    const std::vector<float> previous(obs.state.begin(), obs.state.begin() + 8);
+    ASSERT_FALSE(env.Step(slowest, obs).collision);
+    for (int i = 0; i < 8; ++i) ASSERT_EQ(obs.state[8 + i], previous[i]) << "sector " << i;
+    // 0.06 m nearer each step (0.3 m/s · 0.2 s), within the lidar's noise
+    EXPECT_NEAR((obs.state[8 + 2] - obs.state[2]) * options.range_max_m, 0.06, 0.04);
+  }
   EXPECT_NEAR((before - obs.state[2]) * options.range_max_m, 0.6, 0.04);
   EXPECT_EQ(obs.state[6], 1.0f);  // nothing within 2 m on the right
+
+  // the next episode starts with both slots its own first scan again
+  env.Reset(1, obs);
+  EXPECT_NEAR(obs.state[2], before, 0.02f);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(obs.state[8 + i], obs.state[i]) << "sector " << i;
 }
 
 TEST_F(ExplorationEnvTest, RangeSectorsOutOfRangeAreRefused) {
@@ -234,6 +249,11 @@ TEST_F(ExplorationEnvTest, RangeSectorsOutOfRangeAreRefused) {
   EXPECT_THROW(ExplorationEnv(EmptyRoom({0, 0, 0}), robot_, options), InputError);
   options.range_sectors = 16;
   options.range_max_m = 0.2;
+  EXPECT_THROW(ExplorationEnv(EmptyRoom({0, 0, 0}), robot_, options), InputError);
+  options.range_max_m = 2.0;
+  options.range_history = 0;
+  EXPECT_THROW(ExplorationEnv(EmptyRoom({0, 0, 0}), robot_, options), InputError);
+  options.range_history = kMaxRangeHistory + 1;
   EXPECT_THROW(ExplorationEnv(EmptyRoom({0, 0, 0}), robot_, options), InputError);
 }
 

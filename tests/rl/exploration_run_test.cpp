@@ -59,6 +59,7 @@ ExplorationRun NonDefaultRun() {
   run.env.include_state = true;
   run.env.range_sectors = 12;
   run.env.range_max_m = 3.5;
+  run.env.range_history = 3;
   run.env.max_steps = 321;
   run.env.reward.collision_reward = -7.0;
   run.env.reward.spin_reward = -0.25;
@@ -87,6 +88,7 @@ TEST(ExplorationRunTest, RunJsonRoundTripsEverythingAResumeNeeds) {
   EXPECT_EQ(loaded.env.max_steps, 321);
   EXPECT_EQ(loaded.env.range_sectors, 12);
   EXPECT_DOUBLE_EQ(loaded.env.range_max_m, 3.5);
+  EXPECT_EQ(loaded.env.range_history, 3);
   EXPECT_DOUBLE_EQ(loaded.env.simulator.odometry_noise.rotation_per_rad, 0.07);
   EXPECT_DOUBLE_EQ(loaded.env.reward.spin.window_s, 30.0);
   EXPECT_DOUBLE_EQ(loaded.env.reward.spin.max_extent_m, 4.0);
@@ -133,7 +135,7 @@ TEST(ExplorationRunTest, ARunJsonWithoutTheRangeKeysHasNoRangesInTheState) {
   const std::filesystem::path dir = FreshDir("old_state");
   nlohmann::json json = DefaultRunJson();
   json["env"]["include_state"] = true;
-  for (const char* key : {"range_sectors", "range_max_m"}) {
+  for (const char* key : {"range_sectors", "range_max_m", "range_history"}) {
     ASSERT_EQ(json["env"].erase(key), 1u) << key;
   }
   WriteFileAtomically(dir / ExplorationRun::kFileName, json.dump());
@@ -152,6 +154,10 @@ TEST(ExplorationRunTest, RangeSectorsOutOfRangeAreAnErrorNamingTheKey) {
   json["env"]["range_max_m"] = 0.1;
   message = LoadError(json, "bad_range_max");
   EXPECT_NE(message.find("range_max_m"), std::string::npos) << message;
+  json = DefaultRunJson();
+  json["env"]["range_history"] = 0;
+  message = LoadError(json, "bad_range_history");
+  EXPECT_NE(message.find("range_history"), std::string::npos) << message;
 }
 
 TEST(ExplorationRunTest, AnObservationLayoutKeepsAStateTheOptionsGiveAndElseGuessesIt) {
@@ -161,6 +167,14 @@ TEST(ExplorationRunTest, AnObservationLayoutKeepsAStateTheOptionsGiveAndElseGues
   EXPECT_FALSE(sectors_only.include_state);
   EXPECT_EQ(sectors_only.range_sectors, 16);
   EXPECT_FALSE(sectors_only.use_depth);
+
+  ExplorationEnvOptions two_scans;  // 2 + 8 sectors of 2 scans: kept
+  two_scans.include_state = true;
+  two_scans.range_sectors = 8;
+  two_scans.range_history = 2;
+  ApplyObservationLayout(3, 60, 80, 18, two_scans);
+  EXPECT_EQ(two_scans.range_sectors, 8);
+  EXPECT_EQ(two_scans.range_history, 2);
 
   ExplorationEnvOptions guessed;  // no state in the options, 18 values in the layout
   ApplyObservationLayout(4, 48, 64, 18, guessed);

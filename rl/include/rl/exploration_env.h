@@ -33,7 +33,11 @@ struct ExplorationEnvOptions {
   /// straight ahead (0: ahead, N/4: left, N/2: behind). 0: none, the paper's observation.
   int range_sectors = 0;
   double range_max_m = 2.0;  ///< ranges are scaled by and clipped to this (m)
-  int max_steps = 500;       ///< MAX_T: an episode is truncated after this many steps
+  /// The sectors of this many scans, newest first, one control period apart (1: the last
+  /// scan only). With more, the state says which way a moving obstacle goes, as a stack of
+  /// frames does for the image; a new episode starts with every slot the first scan.
+  int range_history = 1;
+  int max_steps = 500;  ///< MAX_T: an episode is truncated after this many steps
   /// Training ends an episode on a collision (terminated). Active SLAM keeps going instead:
   /// the robot stays where it stopped and the policy may turn away (the step still pays r_c).
   bool end_episode_on_collision = true;
@@ -52,8 +56,11 @@ struct ExplorationEnvOptions {
 inline constexpr int kMaxRangeSectors = 72;
 /// Lidar beams per range sector: a sector reads the nearest of them.
 inline constexpr int kBeamsPerRangeSector = 4;
+/// The most scans ExplorationEnvOptions::range_history keeps.
+inline constexpr int kMaxRangeHistory = 8;
 
-/// The length of the state vector these options give: 2 with include_state, plus the sectors.
+/// The length of the state vector these options give: 2 with include_state, plus the sectors
+/// of every scan kept.
 int StateSize(const ExplorationEnvOptions& options);
 
 /// Counters over the env's lifetime (diagnostics; thread-compatible like the env).
@@ -105,6 +112,9 @@ class ExplorationEnv final : public Env {
   std::unique_ptr<sim::KinectCamera> camera_;
   std::unique_ptr<sim::Lidar> lidar_;  ///< only with range_sectors > 0
   sim::LaserScan scan_;                ///< the last scan, reused
+  /// range_history scans' sectors, newest first (range_sectors each)
+  std::vector<float> sector_history_;
+  bool fill_history_ = true;  ///< the next observation starts an episode: fill every slot
   const sim::RgbdImage* last_image_ = nullptr;
   SpinDetector spin_detector_;
   GroundCoverage ground_;  ///< this episode's squares, for reward.new_ground_reward
