@@ -62,7 +62,8 @@
 # transfer-ema-seed6, transfer-ema-seed7 (the same on training seed 6 or 7) and
 # transfer-ranges (transfer-static-stack's recipe with 16 lidar range sectors in the state: its
 # source on simple.json, 1M steps, its fine-tuning and a run from scratch on complex.json,
-# ~5 h) are run only when named.
+# ~3 h) and transfer-ranges-history (the same with the sectors of the last three scans) are
+# run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -565,26 +566,30 @@ for stage in "${stages[@]}"; do
         "$figures" curves --out "$out/${figure}_$y.png" --title "complex.json, three frames, training seed $seed, runs keeping a moving average of their weights, in training" --y $y --window 200 \
           "$out/static-stack-ft-ema-seed$seed-4m=fine-tuned from simple.json, 3 frames, seed $seed" "$out/moving-stack-scratch-ema-seed$seed-4m=from scratch, 3 frames, seed $seed"
       done ;;
-    transfer-ranges)
+    transfer-ranges | transfer-ranges-history)
       # beyond the paper's camera-only observation: transfer-static-stack's recipe with the
       # lidar's nearest range in each of 16 sectors around the robot added to the state
       # (--range-sectors 16, scaled by 2 m), since three in four of that recipe's collisions
       # reach the robot from outside its camera's view. The source on simple.json (1M steps)
       # beside the run from scratch on complex.json, then the source's fine-tuning on
       # complex.json beside it (warm-up, seed 1, 4M-step budget); every kept checkpoint
-      # evaluated twice
-      ranges=(--camera-fov 87 --frame-stack 3 --range-sectors 16)
-      train ranges-scratch-4m train --algo rppo "${obs[@]}" "${ranges[@]}" --steps 4000000 "${stack_pair[@]}" &
+      # evaluated twice. transfer-ranges-history: the same with the sectors of the last three
+      # scans (--range-history 3), so that the state says which way a column moves
+      ranges=(--camera-fov 87 --frame-stack 3 --range-sectors 16) name=ranges figure=transfer_ranges label="16 lidar sectors"
+      if [[ $stage == *-history ]]; then
+        ranges+=(--range-history 3) name=history figure=transfer_ranges_history label="16 lidar sectors of 3 scans"
+      fi
+      train "$name-scratch-4m" train --algo rppo "${obs[@]}" "${ranges[@]}" --steps 4000000 "${stack_pair[@]}" &
       lane=$!
-      train ranges-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" "${ranges[@]}" --steps 1000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
-      "$asl" eval --policy "$out/ranges-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_ranges-source.json"
-      evaluate_twice "$out/ranges-source/checkpoint.ckpt" "$worlds/complex.json" ranges-source-complex  # zero-shot
-      train ranges-ft-4m finetune --from "$out/ranges-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
+      train "$name-source" train --world "$worlds/simple.json" --algo rppo "${obs[@]}" "${ranges[@]}" --steps 1000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      "$asl" eval --policy "$out/$name-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_$name-source.json"
+      evaluate_twice "$out/$name-source/checkpoint.ckpt" "$worlds/complex.json" "$name-source-complex"  # zero-shot
+      train "$name-ft-4m" finetune --from "$out/$name-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
       wait $lane
-      evaluate_kept_twice "$worlds/complex.json" ranges-ft-4m ranges-scratch-4m
+      evaluate_kept_twice "$worlds/complex.json" "$name-ft-4m" "$name-scratch-4m"
       for y in return collision; do
-        "$figures" curves --out "$out/transfer_ranges_$y.png" --title "complex.json, three frames and 16 lidar sectors: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
-          "$out/ranges-ft-4m=fine-tuned from simple.json, lidar sectors" "$out/ranges-scratch-4m=from scratch, lidar sectors"
+        "$figures" curves --out "$out/${figure}_$y.png" --title "complex.json, three frames and $label: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+          "$out/$name-ft-4m=fine-tuned from simple.json, lidar sectors" "$out/$name-scratch-4m=from scratch, lidar sectors"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
