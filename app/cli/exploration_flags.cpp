@@ -54,6 +54,11 @@ void ReadEnvFlags(Arguments& arguments, rl::ExplorationEnvOptions& options) {
                      std::to_string(rl::kMaxRangeHistory) + "] scans");
   }
   options.range_history = static_cast<int>(history);
+  if (options.range_history > 1 && options.range_sectors == 0) {
+    throw InputError("asl " + arguments.command() +
+                     ": --range-history keeps scans of the range sectors; give --range-sectors N "
+                     "too (e.g. 16)");
+  }
   if (const auto camera = arguments.Optional("--camera")) {
     int width = 0, height = 0;
     char separator = 0;

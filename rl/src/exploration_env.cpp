@@ -65,6 +65,9 @@ ExplorationEnvOptions Validated(ExplorationEnvOptions options) {
     fail("range_history must be in [1, " + std::to_string(kMaxRangeHistory) +
          "] scans (1: the last one only)");
   }
+  if (options.range_history > 1 && options.range_sectors == 0) {
+    fail("range_history > 1 keeps scans of the range sectors: set range_sectors too (e.g. 16)");
+  }
   // α is the control period, so that Σ α·v is the distance driven
   options.reward.alpha = options.simulator.control_period_s;
   return options;

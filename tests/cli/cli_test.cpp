@@ -565,6 +565,9 @@ TEST(CliTest, RangeSectorsAreTheRunsAndTravelWithItsPolicy) {
   ExpectRejected({"train", "--world", kSimpleWorld.string(), "--steps", "1000", "--out", "bad",
                   "--range-sectors", "16", "--range-history", "9"},
                  HasSubstr("--range-history must be in [1, 8] scans"), dir);
+  ExpectRejected({"train", "--world", kSimpleWorld.string(), "--steps", "1000", "--out", "bad",
+                  "--range-history", "3"},
+                 HasSubstr("give --range-sectors N too"), dir);
 }
 
 TEST(CliTest, FreshKeepsTheNamedModulesAtTheirInitialisation) {

@@ -255,6 +255,9 @@ TEST_F(ExplorationEnvTest, RangeSectorsOutOfRangeAreRefused) {
   EXPECT_THROW(ExplorationEnv(EmptyRoom({0, 0, 0}), robot_, options), InputError);
   options.range_history = kMaxRangeHistory + 1;
   EXPECT_THROW(ExplorationEnv(EmptyRoom({0, 0, 0}), robot_, options), InputError);
+  options.range_history = 2;
+  options.range_sectors = 0;  // a history of no sectors
+  EXPECT_THROW(ExplorationEnv(EmptyRoom({0, 0, 0}), robot_, options), InputError);
 }
 
 TEST_F(ExplorationEnvTest, CirclingIsPenalisedAndTheTimeLimitTruncates) {
