@@ -62,8 +62,9 @@
 # transfer-ema-seed6, transfer-ema-seed7 (the same on training seed 6 or 7) and
 # transfer-ranges (transfer-static-stack's recipe with 16 lidar range sectors in the state: its
 # source on simple.json, 1M steps, its fine-tuning and a run from scratch on complex.json,
-# ~3 h) and transfer-ranges-history (the same with the sectors of the last three scans) are
-# run only when named.
+# ~3 h) and transfer-ranges-history (the same with the sectors of the last three scans) and
+# transfer-ranges-seed2, transfer-ranges-seed3 (after transfer-ranges: its fine-tuning and its
+# run from scratch on training seed 2 or 3, ~3 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -590,6 +591,19 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/${figure}_$y.png" --title "complex.json, three frames and $label: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/$name-ft-4m=fine-tuned from simple.json, lidar sectors" "$out/$name-scratch-4m=from scratch, lidar sectors"
+      done ;;
+    transfer-ranges-seed2 | transfer-ranges-seed3)
+      # after transfer-ranges: its fine-tuning from the same source and its run from scratch,
+      # both on training seed 2 (or 3), side by side: another draw of the pair
+      seed=${stage##*-seed}
+      train "ranges-ft-seed$seed-4m" finetune --from "$out/ranges-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed" &
+      lane=$!
+      train "ranges-scratch-seed$seed-4m" train --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --range-sectors 16 --steps 4000000 "${pair_flags[@]}" --seed "$seed"
+      wait $lane
+      evaluate_kept_twice "$worlds/complex.json" "ranges-ft-seed$seed-4m" "ranges-scratch-seed$seed-4m"
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_ranges_seed${seed}_$y.png" --title "complex.json, three frames and 16 lidar sectors, training seed $seed: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+          "$out/ranges-ft-seed$seed-4m=fine-tuned from simple.json, lidar sectors, seed $seed" "$out/ranges-scratch-seed$seed-4m=from scratch, lidar sectors, seed $seed"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
