@@ -64,7 +64,9 @@
 # source on simple.json, 1M steps, its fine-tuning and a run from scratch on complex.json,
 # ~3 h) and transfer-ranges-history (the same with the sectors of the last three scans) and
 # transfer-ranges-seed2, transfer-ranges-seed3 (after transfer-ranges: its fine-tuning and its
-# run from scratch on training seed 2 or 3, ~3 h) are run only when named.
+# run from scratch on training seed 2 or 3, ~3 h) and transfer-ranges-history-moving (after
+# transfer-ranges-history: its source trained on simple_moving.json instead, and fine-tuned
+# like it, ~1.5 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -591,6 +593,22 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/${figure}_$y.png" --title "complex.json, three frames and $label: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/$name-ft-4m=fine-tuned from simple.json, lidar sectors" "$out/$name-scratch-4m=from scratch, lidar sectors"
+      done ;;
+    transfer-ranges-history-moving)
+      # after transfer-ranges-history: a source with the sectors of the last three scans that
+      # has seen columns move (simple_moving.json, 1M steps), so that what the history says
+      # about a moving column is learned before complex.json; fine-tuned like
+      # transfer-ranges-history's source and compared with that stage's run from scratch
+      ranges=(--camera-fov 87 --frame-stack 3 --range-sectors 16 --range-history 3)
+      train history-moving-source train --world "$worlds/simple_moving.json" --algo rppo "${obs[@]}" "${ranges[@]}" --steps 1000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      "$asl" eval --policy "$out/history-moving-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_history-moving-source.json"
+      "$asl" eval --policy "$out/history-moving-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_history-moving-source-simple.json"
+      evaluate_twice "$out/history-moving-source/checkpoint.ckpt" "$worlds/complex.json" history-moving-source-complex  # zero-shot
+      train history-moving-ft-4m finetune --from "$out/history-moving-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
+      evaluate_kept_twice "$worlds/complex.json" history-moving-ft-4m
+      for y in return collision; do
+        "$figures" curves --out "$out/transfer_ranges_history_moving_$y.png" --title "complex.json, three frames and 16 lidar sectors of 3 scans: fine-tuned from simple_moving.json or simple.json, and from scratch" --y $y --window 200 \
+          "$out/history-moving-ft-4m=fine-tuned from simple_moving.json" "$out/history-ft-4m=fine-tuned from simple.json" "$out/history-scratch-4m=from scratch"
       done ;;
     transfer-ranges-seed2 | transfer-ranges-seed3)
       # after transfer-ranges: its fine-tuning from the same source and its run from scratch,
