@@ -386,6 +386,7 @@ bool TrainController::StartTraining(const TrainSetup& setup) {
   run.env.include_state = setup.include_state;
   run.env.camera.horizontal_fov_deg = setup.camera_fov_deg;
   run.env.range_sectors = setup.range_sectors;
+  run.env.range_history = setup.range_history;
   run.trainer = options_.trainer;
   run.trainer.total_steps = setup.total_steps;
   run.trainer.seed = setup.seed;

@@ -77,10 +77,14 @@ TrainSetup TrainSetup::Load(QSettings& settings) {
   setup.include_state = settings.value("include_state", setup.include_state).toBool();
   setup.camera_fov_deg = settings.value("camera_fov_deg", setup.camera_fov_deg).toDouble();
   setup.range_sectors = settings.value("range_sectors", setup.range_sectors).toInt();
+  setup.range_history = settings.value("range_history", setup.range_history).toInt();
   setup.run_folder = settings.value("run_folder", setup.run_folder).toString();
   settings.endGroup();
   if (setup.range_sectors < 0 || setup.range_sectors > rl::kMaxRangeSectors) {
     setup.range_sectors = TrainSetup{}.range_sectors;
+  }
+  if (setup.range_history < 1 || setup.range_history > rl::kMaxRangeHistory) {
+    setup.range_history = TrainSetup{}.range_history;
   }
   if (!AvailableAlgorithms().contains(setup.algo)) setup.algo = TrainSetup{}.algo;
   if (setup.total_steps <= 0) setup.total_steps = TrainSetup{}.total_steps;
@@ -101,6 +105,7 @@ void TrainSetup::Save(QSettings& settings) const {
   settings.setValue("include_state", include_state);
   settings.setValue("camera_fov_deg", camera_fov_deg);
   settings.setValue("range_sectors", range_sectors);
+  settings.setValue("range_history", range_history);
   settings.setValue("run_folder", run_folder);
   settings.endGroup();
 }
@@ -172,6 +177,18 @@ TrainDialog::TrainDialog(const TrainSetup& setup, const QString& current_world, 
                      "around the robot joins the state vector, so the policy also senses what "
                      "is beside and behind it (e.g. 16)"));
   form->addRow(QStringLiteral("&Lidar sectors"), range_sectors_);
+  range_history_ = new QSpinBox;
+  range_history_->setObjectName("range_history");
+  range_history_->setRange(1, rl::kMaxRangeHistory);
+  range_history_->setSuffix(QStringLiteral(" scans"));
+  range_history_->setSpecialValueText(QStringLiteral("the last scan"));
+  range_history_->setToolTip(
+      QStringLiteral("The sectors of this many scans, newest first, so that the policy can tell "
+                     "which way an obstacle moves (e.g. 3); needs lidar sectors"));
+  form->addRow(QStringLiteral("Lidar &history"), range_history_);
+  // a history is of sectors: without them it would change nothing
+  connect(range_sectors_, &QSpinBox::valueChanged, range_history_,
+          [this](int sectors) { range_history_->setEnabled(sectors > 0); });
   run_folder_ = new QLineEdit;
   run_folder_->setObjectName("run_folder");
   run_folder_->setPlaceholderText(QStringLiteral("e.g. runs/simple-rppo"));
@@ -198,6 +215,8 @@ void TrainDialog::SetSetup(const TrainSetup& setup) {
   state_->setChecked(setup.include_state);
   camera_fov_->setValue(setup.camera_fov_deg);
   range_sectors_->setValue(setup.range_sectors);
+  range_history_->setValue(setup.range_history);
+  range_history_->setEnabled(setup.range_sectors > 0);
   run_folder_->setText(setup.run_folder);
 }
 
@@ -211,6 +230,7 @@ TrainSetup TrainDialog::setup() const {
   setup.include_state = state_->isChecked();
   setup.camera_fov_deg = camera_fov_->value();
   setup.range_sectors = range_sectors_->value();
+  setup.range_history = setup.range_sectors > 0 ? range_history_->value() : 1;
   setup.run_folder = run_folder_->text().trimmed();
   return setup;
 }

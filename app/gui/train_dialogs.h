@@ -34,7 +34,8 @@ struct TrainSetup {
   bool include_state = false;    ///< the state vector (last v, ω)
   double camera_fov_deg = 57.0;  ///< the camera's horizontal field of view (°; Kinect v1: 57)
   int range_sectors = 0;         ///< the lidar's range sectors in the state (0: none)
-  QString run_folder;            ///< where run.json, the checkpoint and the CSVs go
+  int range_history = 1;  ///< scans whose sectors the state keeps, newest first (1: the last)
+  QString run_folder;     ///< where run.json, the checkpoint and the CSVs go
 
   /// The last values, from `settings` (defaults where missing).
   static TrainSetup Load(QSettings& settings);
@@ -74,6 +75,7 @@ class TrainDialog : public QDialog {
   QCheckBox* state_ = nullptr;
   QDoubleSpinBox* camera_fov_ = nullptr;
   QSpinBox* range_sectors_ = nullptr;
+  QSpinBox* range_history_ = nullptr;
   QLineEdit* run_folder_ = nullptr;
   QLabel* error_ = nullptr;
 };

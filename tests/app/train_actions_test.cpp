@@ -150,7 +150,11 @@ void TrainActionsTest::trainDialogValuesReachTheRun() {
   dialog.findChild<QComboBox*>("observation")->setCurrentText("RGB-D");
   dialog.findChild<QCheckBox*>("state")->setChecked(true);
   dialog.findChild<QDoubleSpinBox*>("camera_fov")->setValue(87.0);
+  auto* range_history = dialog.findChild<QSpinBox*>("range_history");
+  QVERIFY(!range_history->isEnabled());  // a history of no sectors would change nothing
   dialog.findChild<QSpinBox*>("range_sectors")->setValue(8);
+  QVERIFY(range_history->isEnabled());
+  range_history->setValue(2);
   dialog.accept();  // no run folder yet: refused, with the reason in the dialog
   QVERIFY(dialog.result() != QDialog::Accepted);
   QVERIFY2(dialog.error().contains("run folder"), qPrintable(dialog.error()));
@@ -176,10 +180,11 @@ void TrainActionsTest::trainDialogValuesReachTheRun() {
   QVERIFY(stored.env.include_state);
   QCOMPARE(stored.env.camera.horizontal_fov_deg, 87.0);
   QCOMPARE(stored.env.range_sectors, 8);
+  QCOMPARE(stored.env.range_history, 2);
   QCOMPARE(QString::fromStdString(stored.world_path), window_->document()->file_path());
   const rl::Checkpoint checkpoint = rl::LoadCheckpoint(dir / "checkpoint.ckpt");
   QCOMPARE(checkpoint.env_channels, 4);
-  QCOMPARE(checkpoint.input.state_size, 2 + 8);  // (v, ω) and the 8 sectors
+  QCOMPARE(checkpoint.input.state_size, 2 + 2 * 8);  // (v, ω) and the 8 sectors of 2 scans
   QCOMPARE(checkpoint.options.network.algo, rl::Algo::kPpo);
   // the reward plots got the run's episodes: return / length per episode
   const auto& returns = train_->return_plot()->series().at(0).points;
@@ -214,6 +219,7 @@ void TrainActionsTest::trainDialogValuesReachTheRun() {
   QVERIFY(remembered.use_depth && remembered.include_state);
   QCOMPARE(remembered.camera_fov_deg, 87.0);
   QCOMPARE(remembered.range_sectors, 8);
+  QCOMPARE(remembered.range_history, 2);
   QCOMPARE(remembered.run_folder, run);
 }
 
