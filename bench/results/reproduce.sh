@@ -99,6 +99,8 @@ loops_eval="--spin-window 10 --spin-extent 1 --spin-reward -0.5"
 # transfer-seed2, transfer-seed3 and transfer-wide shares, and (stack_pair) the seed of all but the last
 pair_flags=(--world "$worlds/complex.json" --action-bound 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245)
 stack_pair=("${pair_flags[@]}" --seed 1)
+# the observation of the transfer-ranges* stages: transfer-static-stack's with 16 lidar sectors
+sectors_obs=(--camera-fov 87 --frame-stack 3 --range-sectors 16)
 
 keep_checkpoints() {  # keep_checkpoints RUN UPDATE...: copies the checkpoint written at each UPDATE
   local run=$1; shift
@@ -578,7 +580,7 @@ for stage in "${stages[@]}"; do
       # complex.json beside it (warm-up, seed 1, 4M-step budget); every kept checkpoint
       # evaluated twice. transfer-ranges-history: the same with the sectors of the last three
       # scans (--range-history 3), so that the state says which way a column moves
-      ranges=(--camera-fov 87 --frame-stack 3 --range-sectors 16) name=ranges figure=transfer_ranges label="16 lidar sectors"
+      ranges=("${sectors_obs[@]}") name=ranges figure=transfer_ranges label="16 lidar sectors"
       if [[ $stage == *-history ]]; then
         ranges+=(--range-history 3) name=history figure=transfer_ranges_history label="16 lidar sectors of 3 scans"
       fi
@@ -599,7 +601,7 @@ for stage in "${stages[@]}"; do
       # has seen columns move (simple_moving.json, 1M steps), so that what the history says
       # about a moving column is learned before complex.json; fine-tuned like
       # transfer-ranges-history's source and compared with that stage's run from scratch
-      ranges=(--camera-fov 87 --frame-stack 3 --range-sectors 16 --range-history 3)
+      ranges=("${sectors_obs[@]}" --range-history 3)
       train history-moving-source train --world "$worlds/simple_moving.json" --algo rppo "${obs[@]}" "${ranges[@]}" --steps 1000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
       "$asl" eval --policy "$out/history-moving-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_history-moving-source.json"
       "$asl" eval --policy "$out/history-moving-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_history-moving-source-simple.json"
@@ -616,7 +618,7 @@ for stage in "${stages[@]}"; do
       seed=${stage##*-seed}
       train "ranges-ft-seed$seed-4m" finetune --from "$out/ranges-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed" &
       lane=$!
-      train "ranges-scratch-seed$seed-4m" train --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --range-sectors 16 --steps 4000000 "${pair_flags[@]}" --seed "$seed"
+      train "ranges-scratch-seed$seed-4m" train --algo rppo "${obs[@]}" "${sectors_obs[@]}" --steps 4000000 "${pair_flags[@]}" --seed "$seed"
       wait $lane
       evaluate_kept_twice "$worlds/complex.json" "ranges-ft-seed$seed-4m" "ranges-scratch-seed$seed-4m"
       for y in return collision; do
