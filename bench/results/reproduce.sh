@@ -64,9 +64,10 @@
 # source on simple.json, 1M steps, its fine-tuning and a run from scratch on complex.json,
 # ~3 h) and transfer-ranges-history (the same with the sectors of the last three scans) and
 # transfer-ranges-seed2, transfer-ranges-seed3 (after transfer-ranges: its fine-tuning and its
-# run from scratch on training seed 2 or 3, ~3 h) and transfer-ranges-history-moving (after
-# transfer-ranges-history: its source trained on simple_moving.json instead, and fine-tuned
-# like it, ~1.5 h) are run only when named.
+# run from scratch on training seed 2 or 3, ~3 h) and transfer-ranges-history-seed2,
+# transfer-ranges-history-seed3 (the same after transfer-ranges-history) and
+# transfer-ranges-history-moving (after transfer-ranges-history: its source trained on
+# simple_moving.json instead, and fine-tuned like it, ~1.5 h) are run only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -612,18 +613,23 @@ for stage in "${stages[@]}"; do
         "$figures" curves --out "$out/transfer_ranges_history_moving_$y.png" --title "complex.json, three frames and 16 lidar sectors of 3 scans: fine-tuned from simple_moving.json or simple.json, and from scratch" --y $y --window 200 \
           "$out/history-moving-ft-4m=fine-tuned from simple_moving.json" "$out/history-ft-4m=fine-tuned from simple.json" "$out/history-scratch-4m=from scratch"
       done ;;
-    transfer-ranges-seed2 | transfer-ranges-seed3)
-      # after transfer-ranges: its fine-tuning from the same source and its run from scratch,
-      # both on training seed 2 (or 3), side by side: another draw of the pair
+    transfer-ranges-seed2 | transfer-ranges-seed3 | transfer-ranges-history-seed2 | transfer-ranges-history-seed3)
+      # after transfer-ranges (or transfer-ranges-history): its fine-tuning from the same source
+      # and its run from scratch, both on training seed 2 (or 3), side by side: another draw of
+      # the pair
       seed=${stage##*-seed}
-      train "ranges-ft-seed$seed-4m" finetune --from "$out/ranges-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed" &
+      ranges=("${sectors_obs[@]}") name=ranges figure=transfer_ranges label="16 lidar sectors"
+      if [[ $stage == *-history-* ]]; then
+        ranges+=(--range-history 3) name=history figure=transfer_ranges_history label="16 lidar sectors of 3 scans"
+      fi
+      train "$name-ft-seed$seed-4m" finetune --from "$out/$name-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed" &
       lane=$!
-      train "ranges-scratch-seed$seed-4m" train --algo rppo "${obs[@]}" "${sectors_obs[@]}" --steps 4000000 "${pair_flags[@]}" --seed "$seed"
+      train "$name-scratch-seed$seed-4m" train --algo rppo "${obs[@]}" "${ranges[@]}" --steps 4000000 "${pair_flags[@]}" --seed "$seed"
       wait $lane
-      evaluate_kept_twice "$worlds/complex.json" "ranges-ft-seed$seed-4m" "ranges-scratch-seed$seed-4m"
+      evaluate_kept_twice "$worlds/complex.json" "$name-ft-seed$seed-4m" "$name-scratch-seed$seed-4m"
       for y in return collision; do
-        "$figures" curves --out "$out/transfer_ranges_seed${seed}_$y.png" --title "complex.json, three frames and 16 lidar sectors, training seed $seed: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
-          "$out/ranges-ft-seed$seed-4m=fine-tuned from simple.json, lidar sectors, seed $seed" "$out/ranges-scratch-seed$seed-4m=from scratch, lidar sectors, seed $seed"
+        "$figures" curves --out "$out/${figure}_seed${seed}_$y.png" --title "complex.json, three frames and $label, training seed $seed: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
+          "$out/$name-ft-seed$seed-4m=fine-tuned from simple.json, lidar sectors, seed $seed" "$out/$name-scratch-seed$seed-4m=from scratch, lidar sectors, seed $seed"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
