@@ -19,6 +19,8 @@ import re
 import statistics
 import sys
 
+from first_levels import at_level
+
 STEPS_PER_BIN = 250_880  # 245 updates of 1,024 steps: the checkpoints reproduce.sh keeps
 
 
@@ -65,9 +67,9 @@ def main():
             if not here:
                 cells.append("–")
                 continue
-            at_level = sum(1 for r, c in here if r >= 40 and c <= 0.1)
+            at_level_count = sum(1 for r, c in here if at_level(r, c))
             median_collisions = 100 * statistics.median(c for _, c in here)
-            cells.append(f"{len(here)}, {at_level}, {median_collisions:.0f} %, "
+            cells.append(f"{len(here)}, {at_level_count}, {median_collisions:.0f} %, "
                          f"{statistics.median(r for r, _ in here):.1f}")
         print(f"| {b * STEPS_PER_BIN / 1e6:.2f}M | " + " | ".join(cells) + " |")
 
