@@ -65,9 +65,10 @@
 # ~3 h) and transfer-ranges-history (the same with the sectors of the last three scans) and
 # transfer-ranges-seed2, transfer-ranges-seed3 (after transfer-ranges: its fine-tuning and its
 # run from scratch on training seed 2 or 3, ~3 h) and transfer-ranges-history-seed2,
-# transfer-ranges-history-seed3 (the same after transfer-ranges-history) and
-# transfer-ranges-history-moving (after transfer-ranges-history: its source trained on
-# simple_moving.json instead, and fine-tuned like it, ~1.5 h) are run only when named.
+# transfer-ranges-history-seed3, transfer-ranges-history-seed4 (the same after
+# transfer-ranges-history) and transfer-ranges-history-moving (after transfer-ranges-history:
+# its source trained on simple_moving.json instead, and fine-tuned like it, ~1.5 h) are run
+# only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -613,10 +614,10 @@ for stage in "${stages[@]}"; do
         "$figures" curves --out "$out/transfer_ranges_history_moving_$y.png" --title "complex.json, three frames and 16 lidar sectors of 3 scans: fine-tuned from simple_moving.json or simple.json, and from scratch" --y $y --window 200 \
           "$out/history-moving-ft-4m=fine-tuned from simple_moving.json" "$out/history-ft-4m=fine-tuned from simple.json" "$out/history-scratch-4m=from scratch"
       done ;;
-    transfer-ranges-seed2 | transfer-ranges-seed3 | transfer-ranges-history-seed2 | transfer-ranges-history-seed3)
+    transfer-ranges-seed2 | transfer-ranges-seed3 | transfer-ranges-history-seed2 | transfer-ranges-history-seed3 | transfer-ranges-history-seed4)
       # after transfer-ranges (or transfer-ranges-history): its fine-tuning from the same source
-      # and its run from scratch, both on training seed 2 (or 3), side by side: another draw of
-      # the pair
+      # and its run from scratch, both on training seed 2 (or 3, or for the history 4), side by
+      # side: another draw of the pair
       seed=${stage##*-seed}
       ranges=("${sectors_obs[@]}") name=ranges figure=transfer_ranges label="16 lidar sectors"
       if [[ $stage == *-history-* ]]; then
