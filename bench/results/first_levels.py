@@ -44,7 +44,15 @@ def draw_at_level(episodes):
     return at_level(noncollision_return, collision_rate)
 
 
+def evaluation_paths(out, run):
+    """The 100-episode evaluations of run's kept checkpoints, then of its last checkpoint."""
+    prefix = os.path.join(glob.escape(out), f"eval100_{glob.escape(run)}_checkpoint")
+    kept = [p for p in glob.glob(prefix + "_u*.json") if re.search(r"_checkpoint_u\d+\.json$", p)]
+    return kept + glob.glob(prefix + ".json")
+
+
 def load(path):
+    """(env steps, non-collision return, collision rate, episodes) of an `asl eval --json` file."""
     try:
         with open(path) as f:
             data = json.load(f)
@@ -58,10 +66,7 @@ def load_run(out, run):
     """[(env steps, [at the level on each of EVALUATIONS])] of run's evaluated checkpoints, in
     order of steps."""
     checkpoints = []
-    prefix = os.path.join(glob.escape(out), f"eval100_{glob.escape(run)}_checkpoint")
-    for path100 in glob.glob(prefix + "*.json"):
-        if not re.search(r"_checkpoint(_u\d+)?\.json$", path100):
-            continue  # another run whose name starts with this one's
+    for path100 in evaluation_paths(out, run):
         path20 = os.path.join(out, os.path.basename(path100).replace("eval100_", "eval_", 1))
         if not os.path.exists(path20):
             continue

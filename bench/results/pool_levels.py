@@ -12,14 +12,10 @@ Reads the files reproduce.sh's evaluate_kept_twice writes: OUT/eval100_<RUN>_che
   bench/results/pool_levels.py runs --group fine-tuned RUN... --group scratch RUN...
 """
 import argparse
-import glob
-import json
-import os
-import re
 import statistics
 import sys
 
-from first_levels import at_level
+from first_levels import at_level, evaluation_paths, load
 
 STEPS_PER_BIN = 250_880  # 245 updates of 1,024 steps: the checkpoints reproduce.sh keeps
 
@@ -28,17 +24,9 @@ def load_run(out, run):
     """{bin: (non-collision return, collision rate)} of run's kept checkpoints (100 episodes), and
     of its last checkpoint where no kept one has that step count (a run that ended between two)."""
     evaluations = {}
-    prefix = os.path.join(glob.escape(out), f"eval100_{glob.escape(run)}_checkpoint")
-    kept = [p for p in glob.glob(prefix + "_u*.json") if re.search(r"_checkpoint_u\d+\.json$", p)]
-    for path in kept + glob.glob(prefix + ".json"):
-        try:
-            with open(path) as f:
-                data = json.load(f)
-            steps = data["policy_trained"]["env_steps"]
-            result = (data["mean_noncollision_return"], data["collision_rate"])
-        except (OSError, ValueError, KeyError, TypeError) as error:
-            sys.exit(f"{path}: not an `asl eval --json` result ({error}); evaluate it again")
-        evaluations.setdefault(round(steps / STEPS_PER_BIN), result)
+    for path in evaluation_paths(out, run):
+        steps, noncollision_return, collision_rate, _ = load(path)
+        evaluations.setdefault(round(steps / STEPS_PER_BIN), (noncollision_return, collision_rate))
     if not evaluations:
         sys.exit(f"{out}: no eval100_{run}_checkpoint_u*.json; run the stage that evaluates {run}")
     return evaluations
