@@ -66,7 +66,9 @@
 # transfer-ranges-seed2, transfer-ranges-seed3 (after transfer-ranges: its fine-tuning and its
 # run from scratch on training seed 2 or 3, ~3 h) and transfer-ranges-history-seed2,
 # transfer-ranges-history-seed3, transfer-ranges-history-seed4 (the same after
-# transfer-ranges-history) and transfer-ranges-history-moving (after transfer-ranges-history:
+# transfer-ranges-history) and transfer-ranges-history-nobound-seed4 (the same pair on seed 4
+# without the action bound's penalty, as its source was trained) and
+# transfer-ranges-history-moving (after transfer-ranges-history:
 # its source trained on simple_moving.json instead, and fine-tuned like it, ~1.5 h) are run
 # only when named.
 # The figures get the names docs/images/results/ uses.
@@ -614,23 +616,32 @@ for stage in "${stages[@]}"; do
         "$figures" curves --out "$out/transfer_ranges_history_moving_$y.png" --title "complex.json, three frames and 16 lidar sectors of 3 scans: fine-tuned from simple_moving.json or simple.json, and from scratch" --y $y --window 200 \
           "$out/history-moving-ft-4m=fine-tuned from simple_moving.json" "$out/history-ft-4m=fine-tuned from simple.json" "$out/history-scratch-4m=from scratch"
       done ;;
-    transfer-ranges-seed2 | transfer-ranges-seed3 | transfer-ranges-history-seed2 | transfer-ranges-history-seed3 | transfer-ranges-history-seed4)
+    transfer-ranges-seed2 | transfer-ranges-seed3 | transfer-ranges-history-seed2 | transfer-ranges-history-seed3 | transfer-ranges-history-seed4 | transfer-ranges-history-nobound-seed4)
       # after transfer-ranges (or transfer-ranges-history): its fine-tuning from the same source
       # and its run from scratch, both on training seed 2 (or 3, or for the history 4), side by
-      # side: another draw of the pair
+      # side: another draw of the pair. -nobound-: both runs without the action bound's penalty
+      # (--action-bound 0, the paper's loss and the source's), whose pull on the source's
+      # action means, far outside the clip range, ends nearly every episode of the fine-tuning's
+      # first 50k steps in a collision
       seed=${stage##*-seed}
       ranges=("${sectors_obs[@]}") name=ranges figure=transfer_ranges label="16 lidar sectors"
       if [[ $stage == *-history-* ]]; then
         ranges+=(--range-history 3) name=history figure=transfer_ranges_history label="16 lidar sectors of 3 scans"
       fi
-      train "$name-ft-seed$seed-4m" finetune --from "$out/$name-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed" &
+      flags=("${pair_flags[@]}") variant=""
+      if [[ $stage == *-nobound-* ]]; then
+        flags=(--world "$worlds/complex.json" --action-bound 0 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245)
+        variant=nobound- figure+=_nobound label+=", no action bound"
+      fi
+      ft="$name-ft-${variant}seed$seed-4m" scratch="$name-scratch-${variant}seed$seed-4m"
+      train "$ft" finetune --from "$out/$name-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${flags[@]}" --seed "$seed" &
       lane=$!
-      train "$name-scratch-seed$seed-4m" train --algo rppo "${obs[@]}" "${ranges[@]}" --steps 4000000 "${pair_flags[@]}" --seed "$seed"
+      train "$scratch" train --algo rppo "${obs[@]}" "${ranges[@]}" --steps 4000000 "${flags[@]}" --seed "$seed"
       wait $lane
-      evaluate_kept_twice "$worlds/complex.json" "$name-ft-seed$seed-4m" "$name-scratch-seed$seed-4m"
+      evaluate_kept_twice "$worlds/complex.json" "$ft" "$scratch"
       for y in return collision; do
         "$figures" curves --out "$out/${figure}_seed${seed}_$y.png" --title "complex.json, three frames and $label, training seed $seed: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
-          "$out/$name-ft-seed$seed-4m=fine-tuned from simple.json, lidar sectors, seed $seed" "$out/$name-scratch-seed$seed-4m=from scratch, lidar sectors, seed $seed"
+          "$out/$ft=fine-tuned from simple.json, lidar sectors, seed $seed" "$out/$scratch=from scratch, lidar sectors, seed $seed"
       done ;;
     algos-complex)
       # PPO and D3QN from scratch on complex.json with transfer-4m's budget and recipe, beside
