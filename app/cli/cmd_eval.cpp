@@ -1,5 +1,6 @@
 // asl eval: evaluate a trained policy in a world, the paper's Table 2 way.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -75,14 +76,20 @@ int RunEval(Arguments& arguments) {
   // means over all episodes; turning and simple rotations tell a policy that circles (it
   // avoids collisions and earns less) from one that drives on
   double mean_speed = 0.0, mean_abs_omega = 0.0, mean_simple_rotations = 0.0,
-         mean_visited_area = 0.0;
+         mean_visited_area = 0.0, mean_beyond_clip = 0.0;
+  std::array<double, 2> mean_action{};
   for (const rl::EvaluatedEpisode& r : results) {
     const double share = 1.0 / static_cast<double>(results.size());
     mean_speed += r.mean_v_mps * share;
     mean_abs_omega += r.mean_abs_omega_radps * share;
     mean_simple_rotations += r.simple_rotations * share;
     mean_visited_area += r.visited_area_m2 * share;
+    mean_action[0] += r.mean_action[0] * share;
+    mean_action[1] += r.mean_action[1] * share;
+    mean_beyond_clip += r.beyond_clip_fraction * share;
   }
+  // the actions before the env's clip: only a policy of continuous actions has them
+  const bool continuous = policy->num_discrete_actions() == 0;
   // the paper reports five random non-collision episodes: pick them with the seed
   std::vector<double> five = noncollision;
   std::mt19937_64 pick(seed);
@@ -92,7 +99,8 @@ int RunEval(Arguments& arguments) {
   if (csv_path) {
     std::ostringstream csv;
     csv << "episode,return,length,collision,mean_v_mps,mean_abs_omega_radps,simple_rotations,"
-           "visited_area_m2,collision_step,collided_with,collision_bearing_deg\n";
+           "visited_area_m2,collision_step,collided_with,collision_bearing_deg,mean_action_0,"
+           "mean_action_1,beyond_clip_fraction\n";
     for (size_t i = 0; i < results.size(); ++i) {
       const rl::EvaluatedEpisode& r = results[i];
       csv << i << ',' << r.episode_return << ',' << r.length << ',' << (r.collision ? 1 : 0) << ','
@@ -107,6 +115,11 @@ int RunEval(Arguments& arguments) {
         if (std::isfinite(r.collision_bearing_deg)) csv << r.collision_bearing_deg;
       } else {
         csv << ",,";
+      }
+      if (continuous) {
+        csv << ',' << r.mean_action[0] << ',' << r.mean_action[1] << ',' << r.beyond_clip_fraction;
+      } else {
+        csv << ",,,";
       }
       csv << '\n';
     }
@@ -125,6 +138,10 @@ int RunEval(Arguments& arguments) {
                               {"mean_abs_omega_radps", r.mean_abs_omega_radps},
                               {"simple_rotations", r.simple_rotations},
                               {"visited_area_m2", r.visited_area_m2}};
+    if (continuous) {
+      episode["mean_action"] = r.mean_action;
+      episode["beyond_clip_fraction"] = r.beyond_clip_fraction;
+    }
     if (r.collision) {
       episode["collision_step"] = r.collision_step;
       episode["collided_with"] = r.collided_with;
@@ -145,25 +162,31 @@ int RunEval(Arguments& arguments) {
   for (const auto& [what, count] : hits) collisions_by_what[what] = count;
   if (json_output) {
     const rl::TrainingProgress& trained = policy->progress();
-    PrintJson({{"policy", policy_path.string()},
-               {"policy_trained", {{"updates", trained.updates}, {"env_steps", trained.env_steps}}},
-               {"world", world_path},
-               {"env", rl::EnvOptionsToJson(env_options)},  // what the policy saw and earned
-               {"env_source", rl::ToString(env_source)},
-               {"stochastic", stochastic},
-               {"weights", rl::ToString(policy->weights())},
-               {"episodes", per_episode},
-               {"episode_count", results.size()},
-               {"collision_rate", collision_rate},
-               {"mean_return", mean_return},
-               {"mean_noncollision_return", number_or_null(mean_noncollision)},
-               {"noncollision_returns", noncollision},
-               {"five_noncollision_returns", five},
-               {"mean_speed_mps", mean_speed},
-               {"mean_abs_omega_radps", mean_abs_omega},
-               {"mean_simple_rotations", mean_simple_rotations},
-               {"mean_visited_area_m2", mean_visited_area},
-               {"collisions_by_what", collisions_by_what}});
+    nlohmann::json summary = {
+        {"policy", policy_path.string()},
+        {"policy_trained", {{"updates", trained.updates}, {"env_steps", trained.env_steps}}},
+        {"world", world_path},
+        {"env", rl::EnvOptionsToJson(env_options)},  // what the policy saw and earned
+        {"env_source", rl::ToString(env_source)},
+        {"stochastic", stochastic},
+        {"weights", rl::ToString(policy->weights())},
+        {"episodes", per_episode},
+        {"episode_count", results.size()},
+        {"collision_rate", collision_rate},
+        {"mean_return", mean_return},
+        {"mean_noncollision_return", number_or_null(mean_noncollision)},
+        {"noncollision_returns", noncollision},
+        {"five_noncollision_returns", five},
+        {"mean_speed_mps", mean_speed},
+        {"mean_abs_omega_radps", mean_abs_omega},
+        {"mean_simple_rotations", mean_simple_rotations},
+        {"mean_visited_area_m2", mean_visited_area},
+        {"collisions_by_what", collisions_by_what}};
+    if (continuous) {
+      summary["mean_action"] = mean_action;
+      summary["beyond_clip_fraction"] = mean_beyond_clip;
+    }
+    PrintJson(summary);
   } else {
     std::printf(
         "%lld episodes in %s (%s actions): collision rate %.0f%%, mean return %.2f, "
@@ -172,6 +195,12 @@ int RunEval(Arguments& arguments) {
         episodes, world_path.c_str(), stochastic ? "sampled" : "mean", 100.0 * collision_rate,
         mean_return, mean_noncollision, mean_speed, mean_abs_omega, mean_simple_rotations,
         mean_visited_area);
+    if (continuous) {
+      std::printf(
+          "mean action before the clip to [-1, 1]: a0 %.2f, a1 %.2f; beyond it in %.0f%% "
+          "of steps\n",
+          mean_action[0], mean_action[1], 100.0 * mean_beyond_clip);
+    }
     if (!hits.empty()) {
       std::string line = "collisions with:";
       for (size_t i = 0; i < hits.size(); ++i) {

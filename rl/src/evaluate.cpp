@@ -1,5 +1,6 @@
 #include "rl/evaluate.h"
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -26,9 +27,16 @@ EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOption
     policy.Reset();
     EvaluatedEpisode episode;
     double sum_v = 0.0, sum_omega = 0.0;
+    std::array<double, 2> sum_action{};
+    int beyond_clip_steps = 0;
     GroundCoverage coverage;
     for (int t = 0; t < options.max_steps; ++t) {
       const Action action = policy.Act(obs, options.stochastic ? &rng : nullptr);
+      sum_action[0] += action.continuous[0];
+      sum_action[1] += action.continuous[1];
+      if (std::abs(action.continuous[0]) > 1.0F || std::abs(action.continuous[1]) > 1.0F) {
+        ++beyond_clip_steps;
+      }
       const StepResult step = env.Step(action, obs);
       // the task's own return: training shaping is not part of what a policy is scored on
       episode.episode_return += step.reward - step.info.shaping_reward;
@@ -47,6 +55,8 @@ EvaluationResult EvaluatePolicy(Policy& policy, Env& env, const EvaluationOption
     }
     episode.mean_v_mps = sum_v / episode.length;
     episode.mean_abs_omega_radps = sum_omega / episode.length;
+    episode.mean_action = {sum_action[0] / episode.length, sum_action[1] / episode.length};
+    episode.beyond_clip_fraction = static_cast<double>(beyond_clip_steps) / episode.length;
     episode.visited_area_m2 = coverage.area_m2();
     result.episodes.push_back(episode);
   }

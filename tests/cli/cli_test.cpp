@@ -160,17 +160,31 @@ TEST(CliTest, EvalReportsWhatEachCollisionHit) {
   EXPECT_NEAR(out.at("mean_abs_omega_radps").get<double>(), omega_sum / 12.0, 1e-9);
   EXPECT_NEAR(out.at("mean_simple_rotations").get<double>(), rotations_sum / 12.0, 1e-9);
   EXPECT_GT(omega_sum, 0.0);
-  // the CSV has the same collisions, one row per episode with the same eleven columns
+  // the actions before the env's clip: per episode, and their means over the episodes
+  double a0_sum = 0.0, a1_sum = 0.0, beyond_sum = 0.0;
+  for (const nlohmann::json& episode : out.at("episodes")) {
+    a0_sum += episode.at("mean_action").at(0).get<double>();
+    a1_sum += episode.at("mean_action").at(1).get<double>();
+    const double beyond = episode.at("beyond_clip_fraction").get<double>();
+    EXPECT_GE(beyond, 0.0);
+    EXPECT_LE(beyond, 1.0);
+    beyond_sum += beyond;
+  }
+  EXPECT_NEAR(out.at("mean_action").at(0).get<double>(), a0_sum / 12.0, 1e-9);
+  EXPECT_NEAR(out.at("mean_action").at(1).get<double>(), a1_sum / 12.0, 1e-9);
+  EXPECT_NEAR(out.at("beyond_clip_fraction").get<double>(), beyond_sum / 12.0, 1e-9);
+  // the CSV has the same collisions, one row per episode with the same fourteen columns
   std::istringstream csv(asl::ReadFile(dir.path() / "episodes.csv"));
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line,
             "episode,return,length,collision,mean_v_mps,mean_abs_omega_radps,simple_rotations,"
-            "visited_area_m2,collision_step,collided_with,collision_bearing_deg");
+            "visited_area_m2,collision_step,collided_with,collision_bearing_deg,mean_action_0,"
+            "mean_action_1,beyond_clip_fraction");
   int rows = 0, csv_collisions = 0;
   while (std::getline(csv, line)) {
     ++rows;
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 10) << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 13) << line;
     std::vector<std::string> fields;
     std::istringstream row(line);
     for (std::string field; std::getline(row, field, ',');) fields.push_back(field);

@@ -1,6 +1,7 @@
 #include "rl/trainer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -36,6 +37,25 @@ BrightTargetOptions SmallTask() {
 EnvFactory Factory(BrightTargetOptions task = SmallTask()) {
   return [task](int) { return std::make_unique<BrightTargetEnv>(task); };
 }
+
+/// `inner`, keeping every action it is given, one list per episode.
+class RecordingEnv final : public Env {
+ public:
+  explicit RecordingEnv(std::unique_ptr<Env> inner) : inner_(std::move(inner)) {}
+  ObservationSpec observation_spec() const override { return inner_->observation_spec(); }
+  void Reset(uint64_t seed, Observation& obs) override {
+    episodes.emplace_back();
+    inner_->Reset(seed, obs);
+  }
+  StepResult Step(const Action& action, Observation& obs) override {
+    episodes.back().push_back(action.continuous);
+    return inner_->Step(action, obs);
+  }
+  std::vector<std::vector<std::array<float, 2>>> episodes;
+
+ private:
+  std::unique_ptr<Env> inner_;
+};
 
 // A small, fast configuration: 8 envs × 32 steps per update, 1 thread per role.
 TrainerOptions SmallRun(int updates) {
@@ -155,6 +175,31 @@ TEST(TrainerTest, LearnsTheBrightTargetTask) {
   for (size_t i = 0; i < eval.episodes.size(); ++i) {
     EXPECT_NEAR(shaped_eval.episodes[i].episode_return, eval.episodes[i].episode_return, 1e-9);
   }
+
+  // each episode's mean action and share of steps beyond the clip are those of the actions the
+  // env was given, before its clip; sampled actions go beyond [-1, 1] now and then
+  RecordingEnv recording(std::make_unique<BrightTargetEnv>(SmallTask()));
+  const EvaluationResult recorded =
+      EvaluatePolicy(*policy, recording, {.episodes = 5, .stochastic = true, .seed = 4});
+  ASSERT_EQ(recording.episodes.size(), recorded.episodes.size());
+  int beyond_steps = 0;
+  for (size_t i = 0; i < recorded.episodes.size(); ++i) {
+    const std::vector<std::array<float, 2>>& actions = recording.episodes[i];
+    ASSERT_EQ(static_cast<int>(actions.size()), recorded.episodes[i].length);
+    std::array<double, 2> sum{};
+    int beyond = 0;
+    for (const std::array<float, 2>& a : actions) {
+      sum[0] += a[0];
+      sum[1] += a[1];
+      beyond += (std::abs(a[0]) > 1.0F || std::abs(a[1]) > 1.0F) ? 1 : 0;
+    }
+    const double n = static_cast<double>(actions.size());
+    EXPECT_NEAR(recorded.episodes[i].mean_action[0], sum[0] / n, 1e-9);
+    EXPECT_NEAR(recorded.episodes[i].mean_action[1], sum[1] / n, 1e-9);
+    EXPECT_NEAR(recorded.episodes[i].beyond_clip_fraction, beyond / n, 1e-12);
+    beyond_steps += beyond;
+  }
+  EXPECT_GT(beyond_steps, 0) << "no sampled action beyond the clip: the check above is vacuous";
 }
 
 TEST(TrainerTest, EpisodeReturnsLeaveOutTrainingShaping) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -36,6 +37,14 @@ struct EvaluatedEpisode {
   std::string collided_with;
   double collision_bearing_deg = std::numeric_limits<double>::quiet_NaN();
   int collision_step = -1;  ///< 1-based; equals `length` when the collision ended the episode
+  /// The mean over the episode's steps of the action (a₀, a₁) as the policy gave it, before the
+  /// env's clip to [-1, 1] (with mean actions: the network's means). A mean of 3 drives exactly
+  /// as one of 1 does, but a loss term on the means (PpoOptions::action_bound_coef) sees it.
+  /// Zero for a policy of discrete actions (d3qn).
+  std::array<double, 2> mean_action{};
+  /// The fraction of the episode's steps with a₀ or a₁ outside [-1, 1], where the clip makes
+  /// small changes of the policy's mean change nothing the robot does.
+  double beyond_clip_fraction = 0.0;
 };
 
 struct EvaluationResult {
