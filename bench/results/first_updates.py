@@ -26,32 +26,49 @@ def read_rows(path, columns):
     except OSError as error:
         sys.exit(f"{path}: cannot read it ({error.strerror}): give a run folder of asl train or "
                  f"asl finetune")
-    missing = [c for c in columns if rows and c not in rows[0]]
-    if not rows or missing:
-        sys.exit(f"{path}: " + (f"no column {', '.join(missing)}" if missing else "no rows") +
-                 ": give a run folder that has trained at least one update")
+    if not rows:
+        sys.exit(f"{path}: no rows: give a run folder that has trained at least one update")
+    missing = [c for c in columns if c not in rows[0]]
+    if missing:
+        sys.exit(f"{path}: no column {', '.join(missing)}: give a run folder written by asl train "
+                 f"or asl finetune")
     return rows
+
+
+def numbers(path, rows, column, kind=float):
+    """The values of `column`; exits naming the file, the row and the column when one is bad."""
+    values = []
+    for line, row in enumerate(rows, start=2):
+        try:
+            values.append(kind(row[column]))
+        except (TypeError, ValueError):
+            sys.exit(f"{path}: line {line}: {column} is {row[column]!r}, not a number: the file is "
+                     f"damaged; give the run folder as asl train or asl finetune wrote it")
+    return values
 
 
 def first_updates(run, updates):
     """(updates read, KL median, KL max, gradient norm median, gradient norm max)."""
-    rows = read_rows(os.path.join(run, "updates.csv"), ["update", "approx_kl", "grad_norm"])
-    rows = [r for r in rows if int(r["update"]) <= updates]
-    kl = [float(r["approx_kl"]) for r in rows]
-    grad = [float(r["grad_norm"]) for r in rows]
+    path = os.path.join(run, "updates.csv")
+    rows = read_rows(path, ["update", "approx_kl", "grad_norm"])
+    index = numbers(path, rows, "update", int)
+    rows = [r for r, u in zip(rows, index) if u <= updates]
+    kl = numbers(path, rows, "approx_kl")
+    grad = numbers(path, rows, "grad_norm")
     return len(rows), statistics.median(kl), max(kl), statistics.median(grad), max(grad)
 
 
 def first_episodes(run, steps):
     """(episodes, collision share, mean length, mean return) of those ended by env step `steps`."""
-    rows = read_rows(os.path.join(run, "episodes.csv"),
-                     ["env_steps", "return", "length", "collision"])
-    rows = [r for r in rows if int(r["env_steps"]) <= steps]
+    path = os.path.join(run, "episodes.csv")
+    rows = read_rows(path, ["env_steps", "return", "length", "collision"])
+    ended = numbers(path, rows, "env_steps", int)
+    rows = [r for r, s in zip(rows, ended) if s <= steps]
     if not rows:
-        return 0, float("nan"), float("nan"), float("nan")
+        return 0, None, None, None
     n = len(rows)
-    return (n, sum(int(r["collision"]) for r in rows) / n, sum(int(r["length"]) for r in rows) / n,
-            sum(float(r["return"]) for r in rows) / n)
+    return (n, sum(numbers(path, rows, "collision", int)) / n,
+            sum(numbers(path, rows, "length", int)) / n, sum(numbers(path, rows, "return")) / n)
 
 
 def main():
@@ -73,9 +90,12 @@ def main():
     for run, (n, kl_median, kl_max, grad_median, grad_max), episodes_seen in rows:
         episodes, collided, length, ret = episodes_seen
         name = os.path.basename(os.path.normpath(run))
+        if episodes:
+            seen = f"{100 * collided:.0f} % | {length:.0f} | {ret:.1f}"
+        else:
+            seen = "– | – | –"
         print(f"| {name} | {n} | {kl_median:.4f}, {kl_max:.3f} | "
-              f"{grad_median:.0f}, {grad_max:.0f} | {episodes} | {100 * collided:.0f} % | "
-              f"{length:.0f} | {ret:.1f} |")
+              f"{grad_median:.0f}, {grad_max:.0f} | {episodes} | {seen} |")
 
 
 if __name__ == "__main__":
