@@ -630,7 +630,7 @@ for stage in "${stages[@]}"; do
       fi
       flags=("${pair_flags[@]}") variant=""
       if [[ $stage == *-nobound-* ]]; then
-        flags=(--world "$worlds/complex.json" --action-bound 0 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245)
+        for i in "${!flags[@]}"; do [[ ${flags[i]} == --action-bound ]] && flags[i + 1]=0; done
         variant=nobound- figure+=_nobound label+=", no action bound"
       fi
       ft="$name-ft-${variant}seed$seed-4m" scratch="$name-scratch-${variant}seed$seed-4m"
