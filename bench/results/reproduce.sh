@@ -69,8 +69,11 @@
 # transfer-ranges-history) and transfer-ranges-history-nobound-seed4 (the same pair on seed 4
 # without the action bound's penalty, as its source was trained) and
 # transfer-ranges-history-moving (after transfer-ranges-history:
-# its source trained on simple_moving.json instead, and fine-tuned like it, ~1.5 h) are run
-# only when named.
+# its source trained on simple_moving.json instead, and fine-tuned like it, ~1.5 h) and
+# transfer-ranges-history-bounded (after transfer-ranges-history and
+# transfer-ranges-history-seed4: its source trained with the action bound that the
+# fine-tuning adds, fine-tuned on training seeds 1 and 4 side by side, ~3 h) are run only
+# when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -615,6 +618,29 @@ for stage in "${stages[@]}"; do
       for y in return collision; do
         "$figures" curves --out "$out/transfer_ranges_history_moving_$y.png" --title "complex.json, three frames and 16 lidar sectors of 3 scans: fine-tuned from simple_moving.json or simple.json, and from scratch" --y $y --window 200 \
           "$out/history-moving-ft-4m=fine-tuned from simple_moving.json" "$out/history-ft-4m=fine-tuned from simple.json" "$out/history-scratch-4m=from scratch"
+      done ;;
+    transfer-ranges-history-bounded)
+      # after transfer-ranges-history and transfer-ranges-history-seed4: the history source
+      # trained with the action bound's penalty (--action-bound 1) that every fine-tuning
+      # adds, so that fine-tuning keeps the source's loss and starts with its action means
+      # inside the clip range; fine-tuned on training seeds 1 and 4 side by side, each
+      # compared with that seed's run from scratch of the earlier stages
+      ranges=("${sectors_obs[@]}" --range-history 3)
+      train history-bounded-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" "${ranges[@]}" --action-bound 1 --steps 1000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      "$asl" eval --policy "$out/history-bounded-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_history-bounded-source.json"
+      evaluate_twice "$out/history-bounded-source/checkpoint.ckpt" "$worlds/complex.json" history-bounded-source-complex  # zero-shot
+      train history-bounded-ft-seed1-4m finetune --from "$out/history-bounded-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 1 &
+      lane=$!
+      train history-bounded-ft-seed4-4m finetune --from "$out/history-bounded-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 4
+      wait $lane
+      evaluate_kept_twice "$worlds/complex.json" history-bounded-ft-seed1-4m history-bounded-ft-seed4-4m
+      for seed in 1 4; do
+        ft=history-ft-seed$seed-4m scratch=history-scratch-seed$seed-4m
+        [[ $seed == 1 ]] && ft=history-ft-4m scratch=history-scratch-4m
+        for y in return collision; do
+          "$figures" curves --out "$out/transfer_ranges_history_bounded_seed${seed}_$y.png" --title "complex.json, three frames and 16 lidar sectors of 3 scans, training seed $seed: fine-tuned from a source trained with or without the action bound, and from scratch" --y $y --window 200 \
+            "$out/history-bounded-ft-seed$seed-4m=fine-tuned from the bounded source" "$out/$ft=fine-tuned from the source without the bound" "$out/$scratch=from scratch"
+        done
       done ;;
     transfer-ranges-seed2 | transfer-ranges-seed3 | transfer-ranges-history-seed2 | transfer-ranges-history-seed3 | transfer-ranges-history-seed4 | transfer-ranges-history-nobound-seed4)
       # after transfer-ranges (or transfer-ranges-history): its fine-tuning from the same source
