@@ -71,9 +71,9 @@
 # transfer-ranges-history-moving (after transfer-ranges-history:
 # its source trained on simple_moving.json instead, and fine-tuned like it, ~1.5 h) and
 # transfer-ranges-history-bounded (after transfer-ranges-history and
-# transfer-ranges-history-seed4: its source trained with the action bound that the
-# fine-tuning adds, fine-tuned on training seeds 1 and 4 side by side, ~3 h) are run only
-# when named.
+# transfer-ranges-history-seed2, -seed3, -seed4: its source trained with the action bound that
+# the fine-tuning adds, fine-tuned on training seeds 1 to 4, two side by side, ~5 h) are run
+# only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -620,21 +620,25 @@ for stage in "${stages[@]}"; do
           "$out/history-moving-ft-4m=fine-tuned from simple_moving.json" "$out/history-ft-4m=fine-tuned from simple.json" "$out/history-scratch-4m=from scratch"
       done ;;
     transfer-ranges-history-bounded)
-      # after transfer-ranges-history and transfer-ranges-history-seed4: the history source
-      # trained with the action bound's penalty (--action-bound 1) that every fine-tuning
-      # adds, so that fine-tuning keeps the source's loss and starts with its action means
-      # inside the clip range; fine-tuned on training seeds 1 and 4 side by side, each
-      # compared with that seed's run from scratch of the earlier stages
+      # after transfer-ranges-history and transfer-ranges-history-seed2, -seed3 and -seed4: the
+      # history source trained with the action bound's penalty (--action-bound 1) that every
+      # fine-tuning adds, so that fine-tuning keeps the source's loss and starts with its
+      # action means inside the clip range; fine-tuned on training seeds 1 and 4 side by
+      # side, then 2 and 3, each compared with that seed's run from scratch of the earlier
+      # stages
       ranges=("${sectors_obs[@]}" --range-history 3)
       train history-bounded-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" "${ranges[@]}" --action-bound 1 --steps 1000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
       "$asl" eval --policy "$out/history-bounded-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_history-bounded-source.json"
       evaluate_twice "$out/history-bounded-source/checkpoint.ckpt" "$worlds/complex.json" history-bounded-source-complex  # zero-shot
-      train history-bounded-ft-seed1-4m finetune --from "$out/history-bounded-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 1 &
-      lane=$!
-      train history-bounded-ft-seed4-4m finetune --from "$out/history-bounded-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 4
-      wait $lane
-      evaluate_kept_twice "$worlds/complex.json" history-bounded-ft-seed1-4m history-bounded-ft-seed4-4m
-      for seed in 1 4; do
+      for seeds in "1 4" "2 3"; do
+        read -r seed_a seed_b <<< "$seeds"
+        train "history-bounded-ft-seed$seed_a-4m" finetune --from "$out/history-bounded-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed_a" &
+        lane=$!
+        train "history-bounded-ft-seed$seed_b-4m" finetune --from "$out/history-bounded-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed_b"
+        wait $lane
+      done
+      evaluate_kept_twice "$worlds/complex.json" history-bounded-ft-seed1-4m history-bounded-ft-seed2-4m history-bounded-ft-seed3-4m history-bounded-ft-seed4-4m
+      for seed in 1 2 3 4; do
         ft=history-ft-seed$seed-4m scratch=history-scratch-seed$seed-4m
         [[ $seed == 1 ]] && ft=history-ft-4m scratch=history-scratch-4m
         for y in return collision; do
