@@ -642,7 +642,7 @@ for stage in "${stages[@]}"; do
         ft=history-ft-seed$seed-4m scratch=history-scratch-seed$seed-4m
         [[ $seed == 1 ]] && ft=history-ft-4m scratch=history-scratch-4m
         for y in return collision; do
-          "$figures" curves --out "$out/transfer_ranges_history_bounded_seed${seed}_$y.png" --title "complex.json, three frames and 16 lidar sectors of 3 scans, training seed $seed: fine-tuned from a source trained with or without the action bound, and from scratch" --y $y --window 200 \
+          "$figures" curves --out "$out/transfer_ranges_history_bounded_seed${seed}_$y.png" --title "complex.json, 16 sectors of 3 scans, training seed $seed: fine-tuned from a source with or without the bound, and from scratch" --y $y --window 200 \
             "$out/history-bounded-ft-seed$seed-4m=fine-tuned from the bounded source" "$out/$ft=fine-tuned from the source without the bound" "$out/$scratch=from scratch"
         done
       done ;;
