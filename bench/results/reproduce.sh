@@ -129,6 +129,11 @@ evaluate_twice() {  # evaluate_twice CKPT WORLD NAME [EVAL_FLAG...]: the 20 epis
   mv "$out/eval100_$name.json.tmp" "$out/eval100_$name.json"
 }
 
+evaluate_source() {  # evaluate_source RUN WORLD: a source run on 20 episodes of the WORLD it trained in (eval_RUN.json), then zero-shot on complex.json (evaluate_twice, RUN-complex)
+  "$asl" eval --policy "$out/$1/checkpoint.ckpt" --world "$2" --episodes 20 --json > "$out/eval_$1.json"
+  evaluate_twice "$out/$1/checkpoint.ckpt" "$worlds/complex.json" "$1-complex"  # zero-shot
+}
+
 evaluate_kept_twice() {  # evaluate_kept_twice WORLD RUN...: evaluate_twice on every kept checkpoint and the final one
   local world=$1 run ckpt
   shift
@@ -279,8 +284,7 @@ for stage in "${stages[@]}"; do
       train stack-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1
       train stack-ft3 finetune --from "$out/stack-source/checkpoint.ckpt" --frame-stack 3 --steps 2000000 "${stack_pair[@]}"
       wait $lane_b
-      "$asl" eval --policy "$out/stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_stack-source.json"
-      evaluate_twice "$out/stack-source/checkpoint.ckpt" "$worlds/complex.json" stack-source-complex  # zero-shot
+      evaluate_source stack-source "$worlds/simple.json"
       evaluate_kept_twice "$worlds/complex.json" stack-ft3 stack-scratch3 stack-ft1
       for y in return collision; do
         "$figures" curves --out "$out/transfer_stack3_$y.png" --title "complex.json: fine-tuned from simple.json vs from scratch, 2M steps" --y $y --window 200 \
@@ -327,8 +331,7 @@ for stage in "${stages[@]}"; do
       train wide-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --camera-fov 87 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1
       train wide-ft-4m finetune --from "$out/wide-source/checkpoint.ckpt" --steps 4000000 "${stack_pair[@]}"
       wait $lane_b
-      "$asl" eval --policy "$out/wide-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_wide-source.json"
-      evaluate_twice "$out/wide-source/checkpoint.ckpt" "$worlds/complex.json" wide-source-complex  # zero-shot
+      evaluate_source wide-source "$worlds/simple.json"
       evaluate_kept_twice "$worlds/complex.json" wide-ft-4m wide-scratch-4m
       for y in return collision; do
         "$figures" curves --out "$out/transfer_wide_$y.png" --title "complex.json, 87-degree camera, 4M steps: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
@@ -346,8 +349,7 @@ for stage in "${stages[@]}"; do
       train wide-source-bound train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --camera-fov 87 --action-bound 1 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1
       train wide-ft-bound-4m finetune --from "$out/wide-source-bound/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
       wait $lane_b
-      "$asl" eval --policy "$out/wide-source-bound/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_wide-source-bound.json"
-      evaluate_twice "$out/wide-source-bound/checkpoint.ckpt" "$worlds/complex.json" wide-source-bound-complex  # zero-shot
+      evaluate_source wide-source-bound "$worlds/simple.json"
       evaluate_kept_twice "$worlds/complex.json" wide-ft-warmup-4m wide-ft-bound-4m
       for y in return collision; do
         "$figures" curves --out "$out/transfer_warmup_$y.png" --title "complex.json, 87-degree camera, the first 1.5M steps: fine-tuned with a warm-up vs from scratch" --y $y --window 200 --max-x 1500000 \
@@ -391,9 +393,8 @@ for stage in "${stages[@]}"; do
       lane_b=$!
       train moving-ft-seed2-4m finetune --from "$out/moving-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2
       wait $lane_b
-      "$asl" eval --policy "$out/moving-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_moving-source.json"
+      evaluate_source moving-source "$worlds/simple_moving.json"
       "$asl" eval --policy "$out/moving-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_moving-source-simple.json"
-      evaluate_twice "$out/moving-source/checkpoint.ckpt" "$worlds/complex.json" moving-source-complex  # zero-shot
       evaluate_kept_twice "$worlds/complex.json" moving-ft-4m moving-ft-seed2-4m
       for y in return collision; do
         "$figures" curves --out "$out/transfer_moving_$y.png" --title "complex.json, 87-degree camera, the first 2M steps: fine-tuned from a source that has seen columns move vs from scratch" --y $y --window 200 --max-x 2000000 \
@@ -417,9 +418,8 @@ for stage in "${stages[@]}"; do
       lane_b=$!
       train moving-stack-ft-seed2-4m finetune --from "$out/moving-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2
       wait $lane_b
-      "$asl" eval --policy "$out/moving-stack-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_moving-stack-source.json"
+      evaluate_source moving-stack-source "$worlds/simple_moving.json"
       "$asl" eval --policy "$out/moving-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_moving-stack-source-simple.json"
-      evaluate_twice "$out/moving-stack-source/checkpoint.ckpt" "$worlds/complex.json" moving-stack-source-complex  # zero-shot
       evaluate_kept_twice "$worlds/complex.json" moving-stack-ft-4m moving-stack-scratch-4m moving-stack-ft-seed2-4m moving-stack-scratch-seed2-4m
       for y in return collision; do
         "$figures" curves --out "$out/transfer_moving_stack_$y.png" --title "complex.json, 87-degree camera, three frames: fine-tuned from a source that has seen columns move vs from scratch" --y $y --window 200 \
@@ -435,8 +435,7 @@ for stage in "${stages[@]}"; do
       # beside it the fine-tuning on training seed 2, against transfer-moving-stack's seed-2 one
       train static-stack-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" --camera-fov 87 --frame-stack 3 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
       finetune_pair static-stack-source static-stack-ft 4
-      "$asl" eval --policy "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_static-stack-source.json"
-      evaluate_twice "$out/static-stack-source/checkpoint.ckpt" "$worlds/complex.json" static-stack-source-complex  # zero-shot
+      evaluate_source static-stack-source "$worlds/simple.json"
       for y in return collision; do
         "$figures" curves --out "$out/transfer_static_stack_$y.png" --title "complex.json, 87-degree camera, three frames: fine-tuned from simple.json vs from scratch" --y $y --window 200 \
           "$out/static-stack-ft-4m=fine-tuned from simple.json, 3 frames" "$out/moving-stack-scratch-4m=from scratch, 3 frames"
@@ -485,9 +484,8 @@ for stage in "${stages[@]}"; do
       # as transfer-static-stack's, seeds 1 and 2 side by side
       train curriculum-moving finetune --from "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --lr-warmup 100 --steps 1000000 --action-bound 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245 --seed 1
       "$asl" eval --policy "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_static-stack-source-moving.json"
-      "$asl" eval --policy "$out/curriculum-moving/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_curriculum-moving.json"
+      evaluate_source curriculum-moving "$worlds/simple_moving.json"
       "$asl" eval --policy "$out/curriculum-moving/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_curriculum-moving-simple.json"
-      evaluate_twice "$out/curriculum-moving/checkpoint.ckpt" "$worlds/complex.json" curriculum-moving-complex  # zero-shot
       finetune_pair curriculum-moving curriculum-ft 4
       variant_figures transfer_curriculum "fine-tuned from simple.json then simple_moving.json vs from scratch" \
         "curriculum-ft-4m=fine-tuned, simple.json then simple_moving.json" "moving-stack-scratch-4m=from scratch" ;;
@@ -594,8 +592,7 @@ for stage in "${stages[@]}"; do
       train "$name-scratch-4m" train --algo rppo "${obs[@]}" "${ranges[@]}" --steps 4000000 "${stack_pair[@]}" &
       lane=$!
       train "$name-source" train --world "$worlds/simple.json" --algo rppo "${obs[@]}" "${ranges[@]}" --steps 1000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
-      "$asl" eval --policy "$out/$name-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_$name-source.json"
-      evaluate_twice "$out/$name-source/checkpoint.ckpt" "$worlds/complex.json" "$name-source-complex"  # zero-shot
+      evaluate_source "$name-source" "$worlds/simple.json"
       train "$name-ft-4m" finetune --from "$out/$name-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
       wait $lane
       evaluate_kept_twice "$worlds/complex.json" "$name-ft-4m" "$name-scratch-4m"
@@ -610,9 +607,8 @@ for stage in "${stages[@]}"; do
       # transfer-ranges-history's source and compared with that stage's run from scratch
       ranges=("${sectors_obs[@]}" --range-history 3)
       train history-moving-source train --world "$worlds/simple_moving.json" --algo rppo "${obs[@]}" "${ranges[@]}" --steps 1000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
-      "$asl" eval --policy "$out/history-moving-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_history-moving-source.json"
+      evaluate_source history-moving-source "$worlds/simple_moving.json"
       "$asl" eval --policy "$out/history-moving-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_history-moving-source-simple.json"
-      evaluate_twice "$out/history-moving-source/checkpoint.ckpt" "$worlds/complex.json" history-moving-source-complex  # zero-shot
       train history-moving-ft-4m finetune --from "$out/history-moving-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
       evaluate_kept_twice "$worlds/complex.json" history-moving-ft-4m
       for y in return collision; do
@@ -628,8 +624,7 @@ for stage in "${stages[@]}"; do
       # stages
       ranges=("${sectors_obs[@]}" --range-history 3)
       train history-bounded-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" "${ranges[@]}" --action-bound 1 --steps 1000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
-      "$asl" eval --policy "$out/history-bounded-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_history-bounded-source.json"
-      evaluate_twice "$out/history-bounded-source/checkpoint.ckpt" "$worlds/complex.json" history-bounded-source-complex  # zero-shot
+      evaluate_source history-bounded-source "$worlds/simple.json"
       for seeds in "1 4" "2 3"; do
         read -r seed_a seed_b <<< "$seeds"
         train "history-bounded-ft-seed$seed_a-4m" finetune --from "$out/history-bounded-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed_a" &
