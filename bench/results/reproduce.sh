@@ -72,7 +72,8 @@
 # its source trained on simple_moving.json instead, and fine-tuned like it, ~1.5 h) and
 # transfer-ranges-history-bounded (after transfer-ranges-history and
 # transfer-ranges-history-seed2, -seed3, -seed4: its source trained with the action bound that
-# the fine-tuning adds, fine-tuned on training seeds 1 to 4, two side by side, ~5 h) are run
+# the fine-tuning adds, fine-tuned on training seeds 1 to 4, two side by side, ~5 h) and
+# transfer-ranges-history-bounded-2m (after it: the same with a 2M-step source, ~5.5 h) are run
 # only when named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
@@ -615,30 +616,39 @@ for stage in "${stages[@]}"; do
         "$figures" curves --out "$out/transfer_ranges_history_moving_$y.png" --title "complex.json, three frames and 16 lidar sectors of 3 scans: fine-tuned from simple_moving.json or simple.json, and from scratch" --y $y --window 200 \
           "$out/history-moving-ft-4m=fine-tuned from simple_moving.json" "$out/history-ft-4m=fine-tuned from simple.json" "$out/history-scratch-4m=from scratch"
       done ;;
-    transfer-ranges-history-bounded)
+    transfer-ranges-history-bounded | transfer-ranges-history-bounded-2m)
       # after transfer-ranges-history and transfer-ranges-history-seed2, -seed3 and -seed4: the
       # history source trained with the action bound's penalty (--action-bound 1) that every
       # fine-tuning adds, so that fine-tuning keeps the source's loss and starts with its
       # action means inside the clip range; fine-tuned on training seeds 1 and 4 side by
       # side, then 2 and 3, each compared with that seed's run from scratch of the earlier
-      # stages
+      # stages. -2m (after transfer-ranges-history-bounded): the same source on a 2M-step
+      # budget, as the 1M-step one ends at 15 % collisions on simple.json, compared with the
+      # 1M-step source's fine-tunings instead of those from the source without the bound
       ranges=("${sectors_obs[@]}" --range-history 3)
-      train history-bounded-source train --world "$worlds/simple.json" --algo rppo "${obs[@]}" "${ranges[@]}" --action-bound 1 --steps 1000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
-      evaluate_source history-bounded-source "$worlds/simple.json"
+      name=history-bounded source_steps=1000000 figure=transfer_ranges_history_bounded
+      [[ $stage == *-2m ]] && name=history-bounded-2m source_steps=2000000 figure+=_2m
+      train "$name-source" train --world "$worlds/simple.json" --algo rppo "${obs[@]}" "${ranges[@]}" --action-bound 1 --steps "$source_steps" --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
+      evaluate_source "$name-source" "$worlds/simple.json"
       for seeds in "1 4" "2 3"; do
         read -r seed_a seed_b <<< "$seeds"
-        train "history-bounded-ft-seed$seed_a-4m" finetune --from "$out/history-bounded-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed_a" &
+        train "$name-ft-seed$seed_a-4m" finetune --from "$out/$name-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed_a" &
         lane=$!
-        train "history-bounded-ft-seed$seed_b-4m" finetune --from "$out/history-bounded-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed_b"
+        train "$name-ft-seed$seed_b-4m" finetune --from "$out/$name-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed "$seed_b"
         wait $lane
       done
-      evaluate_kept_twice "$worlds/complex.json" history-bounded-ft-seed1-4m history-bounded-ft-seed2-4m history-bounded-ft-seed3-4m history-bounded-ft-seed4-4m
+      evaluate_kept_twice "$worlds/complex.json" "$name-ft-seed1-4m" "$name-ft-seed2-4m" "$name-ft-seed3-4m" "$name-ft-seed4-4m"
       for seed in 1 2 3 4; do
-        ft=history-ft-seed$seed-4m scratch=history-scratch-seed$seed-4m
-        [[ $seed == 1 ]] && ft=history-ft-4m scratch=history-scratch-4m
+        other=history-ft-seed$seed-4m other_label="fine-tuned from the source without the bound" scratch=history-scratch-seed$seed-4m
+        [[ $seed == 1 ]] && other=history-ft-4m scratch=history-scratch-4m
+        this_label="fine-tuned from the bounded source" title="a source with or without the bound"
+        if [[ $stage == *-2m ]]; then
+          other=history-bounded-ft-seed$seed-4m other_label="fine-tuned from the 1M-step bounded source"
+          this_label="fine-tuned from the 2M-step bounded source" title="a bounded source of 2M or 1M steps"
+        fi
         for y in return collision; do
-          "$figures" curves --out "$out/transfer_ranges_history_bounded_seed${seed}_$y.png" --title "complex.json, 16 sectors of 3 scans, training seed $seed: fine-tuned from a source with or without the bound, and from scratch" --y $y --window 200 \
-            "$out/history-bounded-ft-seed$seed-4m=fine-tuned from the bounded source" "$out/$ft=fine-tuned from the source without the bound" "$out/$scratch=from scratch"
+          "$figures" curves --out "$out/${figure}_seed${seed}_$y.png" --title "complex.json, 16 sectors of 3 scans, training seed $seed: fine-tuned from $title, and from scratch" --y $y --window 200 \
+            "$out/$name-ft-seed$seed-4m=$this_label" "$out/$other=$other_label" "$out/$scratch=from scratch"
         done
       done ;;
     transfer-ranges-seed2 | transfer-ranges-seed3 | transfer-ranges-history-seed2 | transfer-ranges-history-seed3 | transfer-ranges-history-seed4 | transfer-ranges-history-nobound-seed4)
