@@ -627,7 +627,11 @@ for stage in "${stages[@]}"; do
       # 1M-step source's fine-tunings instead of those from the source without the bound
       ranges=("${sectors_obs[@]}" --range-history 3)
       name=history-bounded source_steps=1000000 figure=transfer_ranges_history_bounded
-      [[ $stage == *-2m ]] && name=history-bounded-2m source_steps=2000000 figure+=_2m
+      this_label="fine-tuned from the bounded source" title="a source with or without the bound"
+      if [[ $stage == *-2m ]]; then
+        name=history-bounded-2m source_steps=2000000 figure+=_2m
+        this_label="fine-tuned from the 2M-step bounded source" title="a bounded source of 2M or 1M steps"
+      fi
       train "$name-source" train --world "$worlds/simple.json" --algo rppo "${obs[@]}" "${ranges[@]}" --action-bound 1 --steps "$source_steps" --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
       evaluate_source "$name-source" "$worlds/simple.json"
       for seeds in "1 4" "2 3"; do
@@ -641,11 +645,7 @@ for stage in "${stages[@]}"; do
       for seed in 1 2 3 4; do
         other=history-ft-seed$seed-4m other_label="fine-tuned from the source without the bound" scratch=history-scratch-seed$seed-4m
         [[ $seed == 1 ]] && other=history-ft-4m scratch=history-scratch-4m
-        this_label="fine-tuned from the bounded source" title="a source with or without the bound"
-        if [[ $stage == *-2m ]]; then
-          other=history-bounded-ft-seed$seed-4m other_label="fine-tuned from the 1M-step bounded source"
-          this_label="fine-tuned from the 2M-step bounded source" title="a bounded source of 2M or 1M steps"
-        fi
+        [[ $stage == *-2m ]] && other=history-bounded-ft-seed$seed-4m other_label="fine-tuned from the 1M-step bounded source"
         for y in return collision; do
           "$figures" curves --out "$out/${figure}_seed${seed}_$y.png" --title "complex.json, 16 sectors of 3 scans, training seed $seed: fine-tuned from $title, and from scratch" --y $y --window 200 \
             "$out/$name-ft-seed$seed-4m=$this_label" "$out/$other=$other_label" "$out/$scratch=from scratch"
