@@ -120,18 +120,22 @@ keep_checkpoints() {  # keep_checkpoints RUN UPDATE...: copies the checkpoint wr
   done
 }
 
+asl_json() {  # asl_json FILE ARG...: "$asl" ARG... --json into FILE, through FILE.tmp, so that a stopped or failed command leaves no truncated result
+  local file=$1
+  shift
+  "$asl" "$@" --json > "$file.tmp"
+  mv "$file.tmp" "$file"
+}
+
 evaluate_twice() {  # evaluate_twice CKPT WORLD NAME [EVAL_FLAG...]: the 20 episodes of seed 1000 and the 100 of seed 3000
-  # (written to a .tmp file first, so that a stopped evaluation leaves no truncated result)
   local ckpt=$1 world=$2 name=$3
   shift 3
-  "$asl" eval --policy "$ckpt" --world "$world" "$@" --episodes 20 --json > "$out/eval_$name.json.tmp"
-  mv "$out/eval_$name.json.tmp" "$out/eval_$name.json"
-  "$asl" eval --policy "$ckpt" --world "$world" "$@" --episodes 100 --seed 3000 --json > "$out/eval100_$name.json.tmp"
-  mv "$out/eval100_$name.json.tmp" "$out/eval100_$name.json"
+  asl_json "$out/eval_$name.json" eval --policy "$ckpt" --world "$world" "$@" --episodes 20
+  asl_json "$out/eval100_$name.json" eval --policy "$ckpt" --world "$world" "$@" --episodes 100 --seed 3000
 }
 
 evaluate_source() {  # evaluate_source RUN WORLD: a source run on 20 episodes of the WORLD it trained in (eval_RUN.json), then zero-shot on complex.json (evaluate_twice, RUN-complex)
-  "$asl" eval --policy "$out/$1/checkpoint.ckpt" --world "$2" --episodes 20 --json > "$out/eval_$1.json"
+  asl_json "$out/eval_$1.json" eval --policy "$out/$1/checkpoint.ckpt" --world "$2" --episodes 20
   evaluate_twice "$out/$1/checkpoint.ckpt" "$worlds/complex.json" "$1-complex"  # zero-shot
 }
 
@@ -206,7 +210,7 @@ train() {  # train NAME ARGS...: resumes NAME if it was stopped
   else
     args=("$@")
   fi
-  "$asl" "${args[@]}" --out "$out/$name" "${resume[@]}" --json > "$out/$name.json"
+  asl_json "$out/$name.json" "${args[@]}" --out "$out/$name" "${resume[@]}"
 }
 
 for stage in "${stages[@]}"; do
@@ -235,7 +239,7 @@ for stage in "${stages[@]}"; do
         train simple-$algo-2m train --world "$worlds/simple.json" --algo $algo "${obs[@]}" --steps $budget_steps --seed 1 --actor-threads 1 --learner-threads 1
         wait $snapshot
         for ckpt in checkpoint_u990 checkpoint_u1480 checkpoint; do
-          "$asl" eval --policy "$out/simple-$algo-2m/$ckpt.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_simple-$algo-2m_$ckpt.json"
+          asl_json "$out/eval_simple-$algo-2m_$ckpt.json" eval --policy "$out/simple-$algo-2m/$ckpt.ckpt" --world "$worlds/simple.json" --episodes 20
         done
       done
       "$figures" curves --out "$out/budget_returns.png" --title "Episode return on simple.json, 2M steps" --window 100 \
@@ -252,7 +256,7 @@ for stage in "${stages[@]}"; do
       wait $snapshot_ft $snapshot_scratch
       for run in complex-ft-bound complex-scratch-bound; do
         for ckpt in checkpoint_u250 checkpoint_u500 checkpoint_u740 checkpoint; do
-          "$asl" eval --policy "$out/$run/$ckpt.ckpt" --world "$worlds/complex.json" --episodes 20 --json > "$out/eval_${run}_$ckpt.json"
+          asl_json "$out/eval_${run}_$ckpt.json" eval --policy "$out/$run/$ckpt.ckpt" --world "$worlds/complex.json" --episodes 20
         done
       done ;;
     transfer-4m)
@@ -395,7 +399,7 @@ for stage in "${stages[@]}"; do
       train moving-ft-seed2-4m finetune --from "$out/moving-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2
       wait $lane_b
       evaluate_source moving-source "$worlds/simple_moving.json"
-      "$asl" eval --policy "$out/moving-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_moving-source-simple.json"
+      asl_json "$out/eval_moving-source-simple.json" eval --policy "$out/moving-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20
       evaluate_kept_twice "$worlds/complex.json" moving-ft-4m moving-ft-seed2-4m
       for y in return collision; do
         "$figures" curves --out "$out/transfer_moving_$y.png" --title "complex.json, 87-degree camera, the first 2M steps: fine-tuned from a source that has seen columns move vs from scratch" --y $y --window 200 --max-x 2000000 \
@@ -420,7 +424,7 @@ for stage in "${stages[@]}"; do
       train moving-stack-ft-seed2-4m finetune --from "$out/moving-stack-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --seed 2
       wait $lane_b
       evaluate_source moving-stack-source "$worlds/simple_moving.json"
-      "$asl" eval --policy "$out/moving-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_moving-stack-source-simple.json"
+      asl_json "$out/eval_moving-stack-source-simple.json" eval --policy "$out/moving-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20
       evaluate_kept_twice "$worlds/complex.json" moving-stack-ft-4m moving-stack-scratch-4m moving-stack-ft-seed2-4m moving-stack-scratch-seed2-4m
       for y in return collision; do
         "$figures" curves --out "$out/transfer_moving_stack_$y.png" --title "complex.json, 87-degree camera, three frames: fine-tuned from a source that has seen columns move vs from scratch" --y $y --window 200 \
@@ -484,9 +488,9 @@ for stage in "${stages[@]}"; do
       # simple.json's driving and sees columns move; then that policy fine-tuned on complex.json
       # as transfer-static-stack's, seeds 1 and 2 side by side
       train curriculum-moving finetune --from "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --lr-warmup 100 --steps 1000000 --action-bound 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245 --seed 1
-      "$asl" eval --policy "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20 --json > "$out/eval_static-stack-source-moving.json"
+      asl_json "$out/eval_static-stack-source-moving.json" eval --policy "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple_moving.json" --episodes 20
       evaluate_source curriculum-moving "$worlds/simple_moving.json"
-      "$asl" eval --policy "$out/curriculum-moving/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_curriculum-moving-simple.json"
+      asl_json "$out/eval_curriculum-moving-simple.json" eval --policy "$out/curriculum-moving/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20
       finetune_pair curriculum-moving curriculum-ft 4
       variant_figures transfer_curriculum "fine-tuned from simple.json then simple_moving.json vs from scratch" \
         "curriculum-ft-4m=fine-tuned, simple.json then simple_moving.json" "moving-stack-scratch-4m=from scratch" ;;
@@ -516,7 +520,7 @@ for stage in "${stages[@]}"; do
       # transfer-shrink's one-frame run); side by side. First the blend itself on simple.json:
       # the checkpoint of a one-update fine-tuning whose warm-up keeps its step at a millionth
       train static-stack-source-w08 finetune --from "$out/static-stack-source/checkpoint.ckpt" --world "$worlds/simple.json" --source-weight 0.8 --lr-warmup 1000000 --steps 1024 --seed 1 --actor-threads 1 --learner-threads 1
-      "$asl" eval --policy "$out/static-stack-source-w08/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_static-stack-source-w08-simple.json"
+      asl_json "$out/eval_static-stack-source-w08-simple.json" eval --policy "$out/static-stack-source-w08/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20
       finetune_pair static-stack-source static-stack-ft-sp08 4 --source-weight 0.8
       variant_figures transfer_shrink_stack "fine-tuned from the source blended (weight 0.8) or as it is, and from scratch" \
         "static-stack-ft-sp08-4m=fine-tuned, source weight 0.8" "static-stack-ft-4m=fine-tuned, source as it is" "moving-stack-scratch-4m=from scratch" ;;
@@ -609,7 +613,7 @@ for stage in "${stages[@]}"; do
       ranges=("${sectors_obs[@]}" --range-history 3)
       train history-moving-source train --world "$worlds/simple_moving.json" --algo rppo "${obs[@]}" "${ranges[@]}" --steps 1000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 245
       evaluate_source history-moving-source "$worlds/simple_moving.json"
-      "$asl" eval --policy "$out/history-moving-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_history-moving-source-simple.json"
+      asl_json "$out/eval_history-moving-source-simple.json" eval --policy "$out/history-moving-source/checkpoint.ckpt" --world "$worlds/simple.json" --episodes 20
       train history-moving-ft-4m finetune --from "$out/history-moving-source/checkpoint.ckpt" --lr-warmup 100 --steps 4000000 "${stack_pair[@]}"
       evaluate_kept_twice "$worlds/complex.json" history-moving-ft-4m
       for y in return collision; do
@@ -688,7 +692,7 @@ for stage in "${stages[@]}"; do
       wait $ppo
       for run in complex-ppo-4m complex-d3qn-4m; do
         for ckpt in "$out/$run"/checkpoint_u*.ckpt "$out/$run/checkpoint.ckpt"; do
-          "$asl" eval --policy "$ckpt" --world "$worlds/complex.json" --episodes 100 --seed 3000 --json > "$out/eval100_${run}_$(basename "$ckpt" .ckpt).json"
+          asl_json "$out/eval100_${run}_$(basename "$ckpt" .ckpt).json" eval --policy "$ckpt" --world "$worlds/complex.json" --episodes 100 --seed 3000
         done
       done
       for y in return collision; do
@@ -726,10 +730,10 @@ for stage in "${stages[@]}"; do
       # shaping of 0.1 per new 0.5 m square, for RPPO and PPO
       # first (after table2-seeds) one 100 s episode of each seed-1 policy, for the figures
       for algo in rppo ppo d3qn; do
-        "$asl" explore --guidance none --world "$worlds/simple.json" --policy "$out/simple-$algo-s1/checkpoint.ckpt" --seconds 100 --patience 1000 --seed 5 --out "$out/circling-$algo" --json > "$out/circling-$algo.json"
+        asl_json "$out/circling-$algo.json" explore --guidance none --world "$worlds/simple.json" --policy "$out/simple-$algo-s1/checkpoint.ckpt" --seconds 100 --patience 1000 --seed 5 --out "$out/circling-$algo"
         cp "$out/circling-$algo/map.png" "$out/circling_${algo}_simple.png"
       done
-      "$asl" explore --guidance none --world "$worlds/complex.json" --policy "$root/assets/policies/rppo_simple_to_complex.ckpt" --seconds 100 --patience 1000 --seed 5 --out "$out/circling-shipped-complex" --json > "$out/circling-shipped-complex.json"
+      asl_json "$out/circling-shipped-complex.json" explore --guidance none --world "$worlds/complex.json" --policy "$root/assets/policies/rppo_simple_to_complex.ckpt" --seconds 100 --patience 1000 --seed 5 --out "$out/circling-shipped-complex"
       cp "$out/circling-shipped-complex/map.png" "$out/circling_shipped_complex.png"
       configs="$root/bench/results/configs"
       table2_lane loops-r2 "--spin-window 30 --spin-extent 4 --spin-reward -2" "$loops_eval" rppo-1 &
@@ -754,21 +758,21 @@ for stage in "${stages[@]}"; do
       # update's checkpoint kept and evaluated on the 100 episodes of seed 3000
       train complex-ft-lrhalf finetune --from "$out/simple-rppo-2m/checkpoint.ckpt" --world "$worlds/complex.json" --config "$root/bench/results/configs/finetune_lr_half.json" --action-bound 1 --steps 2000000 --seed 1 --actor-threads 1 --learner-threads 1 --keep-checkpoints 122
       for ckpt in "$out/complex-ft-lrhalf"/checkpoint_u*.ckpt "$out/complex-ft-lrhalf/checkpoint.ckpt"; do
-        "$asl" eval --policy "$ckpt" --world "$worlds/complex.json" --episodes 100 --seed 3000 --json > "$out/eval100_complex-ft-lrhalf_$(basename "$ckpt" .ckpt).json"
+        asl_json "$out/eval100_complex-ft-lrhalf_$(basename "$ckpt" .ckpt).json" eval --policy "$ckpt" --world "$worlds/complex.json" --episodes 100 --seed 3000
       done ;;
     finetune-freeze)
       train complex-finetune-f100 finetune --from "$out/simple-rppo/checkpoint.ckpt" --freeze-trunk 100 --world "$worlds/complex.json" --steps $finetune_steps --seed 1
-      "$asl" eval --policy "$out/complex-finetune-f100/checkpoint.ckpt" --world "$worlds/complex.json" --episodes 20 --json > "$out/eval_complex-finetune-f100.json" ;;
+      asl_json "$out/eval_complex-finetune-f100.json" eval --policy "$out/complex-finetune-f100/checkpoint.ckpt" --world "$worlds/complex.json" --episodes 20 ;;
     scratch-complex)
       train complex-scratch train --world "$worlds/complex.json" --algo rppo "${obs[@]}" --steps $finetune_steps --seed 1 ;;
     eval)
       for ckpt in simple-rppo/checkpoint.ckpt simple-rppo/checkpoint_512k.ckpt simple-ppo/checkpoint.ckpt simple-d3qn/checkpoint.ckpt simple-conv/checkpoint.ckpt; do
         [[ -f "$out/$ckpt" ]] || continue
-        "$asl" eval --policy "$out/$ckpt" --world "$worlds/simple.json" --episodes 20 --json > "$out/eval_${ckpt//\//_}.json"
+        asl_json "$out/eval_${ckpt//\//_}.json" eval --policy "$out/$ckpt" --world "$worlds/simple.json" --episodes 20
       done
       for run in complex-finetune complex-scratch; do
         [[ -f "$out/$run/checkpoint.ckpt" ]] || continue
-        "$asl" eval --policy "$out/$run/checkpoint.ckpt" --world "$worlds/complex.json" --episodes 20 --json > "$out/eval_$run.json"
+        asl_json "$out/eval_$run.json" eval --policy "$out/$run/checkpoint.ckpt" --world "$worlds/complex.json" --episodes 20
       done ;;
     explore)
       # the shipped policy (export) in the three worlds: the hybrid and the policy alone on seed
@@ -776,15 +780,15 @@ for stage in "${stages[@]}"; do
       # alone on seeds 2-5 of unknown.json
       policy="$out/rppo_simple_to_complex.ckpt"
       for world in simple complex unknown; do
-        "$asl" explore --world "$worlds/$world.json" --policy "$policy" --seconds 300 --seed 1 --out "$out/explore_$world" --json > "$out/explore_$world.json"
-        "$asl" explore --guidance none --world "$worlds/$world.json" --policy "$policy" --seconds 300 --seed 1 --out "$out/explore_${world}_alone" --json > "$out/explore_${world}_alone.json"
+        asl_json "$out/explore_$world.json" explore --world "$worlds/$world.json" --policy "$policy" --seconds 300 --seed 1 --out "$out/explore_$world"
+        asl_json "$out/explore_${world}_alone.json" explore --guidance none --world "$worlds/$world.json" --policy "$policy" --seconds 300 --seed 1 --out "$out/explore_${world}_alone"
       done
       for seed in $(seq 2 20); do
-        "$asl" explore --world "$worlds/unknown.json" --policy "$policy" --seconds 300 --seed "$seed" --out "$out/explore_unknown_s$seed" --json > "$out/explore_unknown_s$seed.json"
+        asl_json "$out/explore_unknown_s$seed.json" explore --world "$worlds/unknown.json" --policy "$policy" --seconds 300 --seed "$seed" --out "$out/explore_unknown_s$seed"
       done
       for seed in 2 3 4 5; do
-        "$asl" explore --world "$worlds/complex.json" --policy "$policy" --seconds 300 --seed $seed --out "$out/explore_complex_s$seed" --json > "$out/explore_complex_s$seed.json"
-        "$asl" explore --guidance none --world "$worlds/unknown.json" --policy "$policy" --seconds 300 --seed $seed --out "$out/explore_unknown_alone_s$seed" --json > "$out/explore_unknown_alone_s$seed.json"
+        asl_json "$out/explore_complex_s$seed.json" explore --world "$worlds/complex.json" --policy "$policy" --seconds 300 --seed $seed --out "$out/explore_complex_s$seed"
+        asl_json "$out/explore_unknown_alone_s$seed.json" explore --guidance none --world "$worlds/unknown.json" --policy "$policy" --seconds 300 --seed $seed --out "$out/explore_unknown_alone_s$seed"
       done ;;
     figures)
       "$figures" curves --out "$out/fig11_returns.png" --title "Episode return: separable vs conventional 3x3 conv" --window 100 --max-x $table2_steps \
