@@ -73,8 +73,10 @@
 # transfer-ranges-history-bounded (after transfer-ranges-history and
 # transfer-ranges-history-seed2, -seed3, -seed4: its source trained with the action bound that
 # the fine-tuning adds, fine-tuned on training seeds 1 to 4, two side by side, ~5 h) and
-# transfer-ranges-history-bounded-2m (after it: the same with a 2M-step source, ~5.5 h) are run
-# only when named.
+# transfer-ranges-history-bounded-2m (after it: the same with a 2M-step source, ~5.5 h) and
+# transfer-ranges-history-bounded-2m-rc20 (after it: that source's fine-tunings with a doubled
+# collision penalty, seeds 1 to 4, and with a 2M-step budget, seed 2, ~5 h) are run only when
+# named.
 # The figures get the names docs/images/results/ uses.
 # Every run is seeded (seed 1): the same commands give the same curves on the same build,
 # thread counts and machine. libtorch and OpenBLAS choose their kernels for the CPU they find,
@@ -653,6 +655,34 @@ for stage in "${stages[@]}"; do
         for y in return collision; do
           "$figures" curves --out "$out/${figure}_seed${seed}_$y.png" --title "complex.json, 16 sectors of 3 scans, training seed $seed: fine-tuned from $title, and from scratch" --y $y --window 200 \
             "$out/$name-ft-seed$seed-4m=$this_label" "$out/$other=$other_label" "$out/$scratch=from scratch"
+        done
+      done ;;
+    transfer-ranges-history-bounded-2m-rc20)
+      # after transfer-ranges-history-bounded-2m: its source fine-tuned with one change each,
+      # compared with that stage's fine-tunings and the runs from scratch of the earlier
+      # stages: a doubled collision penalty for the fine-tuning (--collision-reward -20; a
+      # return without collision does not include it, so the level is measured as before) on
+      # training seeds 1 to 4, and on seed 2 a 2M-step budget instead of 4M (the learning rate
+      # and the clip range decay over 2M steps), two runs side by side
+      source=$out/history-bounded-2m-source/checkpoint.ckpt
+      for seed in 2 3; do
+        train "history-bounded-2m-ft-rc20-seed$seed-4m" finetune --from "$source" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --collision-reward -20 --seed "$seed"
+      done &
+      lane=$!
+      train history-bounded-2m-ft-seed2-2m finetune --from "$source" --lr-warmup 100 --steps 2000000 "${pair_flags[@]}" --seed 2
+      for seed in 4 1; do
+        train "history-bounded-2m-ft-rc20-seed$seed-4m" finetune --from "$source" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --collision-reward -20 --seed "$seed"
+      done
+      wait $lane
+      evaluate_kept_twice "$worlds/complex.json" history-bounded-2m-ft-rc20-seed{1,2,3,4}-4m history-bounded-2m-ft-seed2-2m
+      for seed in 1 2 3 4; do
+        scratch=history-scratch-seed$seed-4m
+        [[ $seed == 1 ]] && scratch=history-scratch-4m
+        curves=("$out/history-bounded-2m-ft-rc20-seed$seed-4m=fine-tuned, r_c -20" "$out/history-bounded-2m-ft-seed$seed-4m=fine-tuned")
+        [[ $seed == 2 ]] && curves+=("$out/history-bounded-2m-ft-seed2-2m=fine-tuned, 2M-step budget")
+        for y in return collision; do
+          "$figures" curves --out "$out/transfer_ranges_history_bounded_2m_rc20_seed${seed}_$y.png" --title "complex.json, 16 sectors of 3 scans, training seed $seed: the 2M-step bounded source fine-tuned" --y $y --window 200 \
+            "${curves[@]}" "$out/$scratch=from scratch"
         done
       done ;;
     transfer-ranges-seed2 | transfer-ranges-seed3 | transfer-ranges-history-seed2 | transfer-ranges-history-seed3 | transfer-ranges-history-seed4 | transfer-ranges-history-nobound-seed4)
