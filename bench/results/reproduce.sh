@@ -171,6 +171,10 @@ finetune_pair() {  # finetune_pair SOURCE NAME MILLION_STEPS FLAG...: the two wa
   evaluate_kept_twice "$worlds/complex.json" "$name-${budget}m" "$name-seed2-${budget}m"
 }
 
+history_run() {  # history_run KIND SEED: the name of the transfer-ranges-history stages' run of that KIND (ft, scratch) on training SEED; seed 1's, transfer-ranges-history's own, has no seed in its name
+  if [[ $2 == 1 ]]; then echo "history-$1-4m"; else echo "history-$1-seed$2-4m"; fi
+}
+
 variant_figures() {  # variant_figures FIGURE WHAT RUN=LABEL...: FIGURE_{return,collision}.png of the seed-1 RUNs on complex.json, and FIGURE_seed2_* of their seed-2 twins (NAME-<M>m: NAME-seed2-<M>m)
   local figure=$1 what=$2 arg run y
   shift 2
@@ -649,8 +653,7 @@ for stage in "${stages[@]}"; do
       done
       evaluate_kept_twice "$worlds/complex.json" "$name-ft-seed1-4m" "$name-ft-seed2-4m" "$name-ft-seed3-4m" "$name-ft-seed4-4m"
       for seed in 1 2 3 4; do
-        other=history-ft-seed$seed-4m other_label="fine-tuned from the source without the bound" scratch=history-scratch-seed$seed-4m
-        [[ $seed == 1 ]] && other=history-ft-4m scratch=history-scratch-4m
+        other=$(history_run ft "$seed") other_label="fine-tuned from the source without the bound" scratch=$(history_run scratch "$seed")
         [[ $stage == *-2m ]] && other=history-bounded-ft-seed$seed-4m other_label="fine-tuned from the 1M-step bounded source"
         for y in return collision; do
           "$figures" curves --out "$out/${figure}_seed${seed}_$y.png" --title "complex.json, 16 sectors of 3 scans, training seed $seed: fine-tuned from $title, and from scratch" --y $y --window 200 \
@@ -665,19 +668,19 @@ for stage in "${stages[@]}"; do
       # training seeds 1 to 4, and on seed 2 a 2M-step budget instead of 4M (the learning rate
       # and the clip range decay over 2M steps), two runs side by side
       source=$out/history-bounded-2m-source/checkpoint.ckpt
+      rc20=(finetune --from "$source" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --collision-reward -20)
       for seed in 2 3; do
-        train "history-bounded-2m-ft-rc20-seed$seed-4m" finetune --from "$source" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --collision-reward -20 --seed "$seed"
+        train "history-bounded-2m-ft-rc20-seed$seed-4m" "${rc20[@]}" --seed "$seed"
       done &
       lane=$!
       train history-bounded-2m-ft-seed2-2m finetune --from "$source" --lr-warmup 100 --steps 2000000 "${pair_flags[@]}" --seed 2
       for seed in 4 1; do
-        train "history-bounded-2m-ft-rc20-seed$seed-4m" finetune --from "$source" --lr-warmup 100 --steps 4000000 "${pair_flags[@]}" --collision-reward -20 --seed "$seed"
+        train "history-bounded-2m-ft-rc20-seed$seed-4m" "${rc20[@]}" --seed "$seed"
       done
       wait $lane
       evaluate_kept_twice "$worlds/complex.json" history-bounded-2m-ft-rc20-seed{1,2,3,4}-4m history-bounded-2m-ft-seed2-2m
       for seed in 1 2 3 4; do
-        scratch=history-scratch-seed$seed-4m
-        [[ $seed == 1 ]] && scratch=history-scratch-4m
+        scratch=$(history_run scratch "$seed")
         curves=("$out/history-bounded-2m-ft-rc20-seed$seed-4m=fine-tuned, r_c -20" "$out/history-bounded-2m-ft-seed$seed-4m=fine-tuned")
         [[ $seed == 2 ]] && curves+=("$out/history-bounded-2m-ft-seed2-2m=fine-tuned, 2M-step budget")
         for y in return collision; do
